@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(auvtune LANGUAGES CXX)
+project(auvtune VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "Benchmarking suite for controller tuners on a 3-DOF AUV")
 
 # Release with optimisation unless the caller says otherwise.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -8,6 +9,14 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the libraries also go into the Python module
+
+option(AUVTUNE_BUILD_TESTS "Build the GoogleTest suite (needs GoogleTest, fuzzylite)" ON)
+option(AUVTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binaries (needs Google Benchmark, fuzzylite)" ON)
+option(AUVTUNE_WITH_MPI "Let `compare` spread runs over MPI ranks when MPI is found" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 # Bit-for-bit determinism between the scalar and the batched (SIMD lane) rollout needs
 # the compiler to never fuse a*b+c on one path and not the other: contraction is off
@@ -28,68 +37,157 @@ find_package(Ceres REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-find_package(benchmark REQUIRED)
-find_package(GTest REQUIRED)
-find_library(FUZZYLITE_LIB NAMES fuzzylite REQUIRED)
-find_path(FUZZYLITE_INCLUDE fl/Headers.h REQUIRED)
-find_package(MPI COMPONENTS CXX QUIET)
-
-# plant/ + controllers/ + objectives/: the AUV simulation (header templates + a few .cpp).
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-     plant/*.cpp controllers/*.cpp objectives/*.cpp)
-add_library(auvtune_core STATIC ${CORE_SOURCES})
-target_include_directories(auvtune_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(auvtune_core PUBLIC Eigen3::Eigen PkgConfig::TOMLPP OpenMP::OpenMP_CXX
-                      Ceres::ceres)
-
-# tuners/: generic box-constrained minimisers; knows nothing about AUVs.
-file(GLOB TUNER_SOURCES CONFIGURE_DEPENDS tuners/*.cpp)
-add_library(auvtune_tuners STATIC ${TUNER_SOURCES})
-target_include_directories(auvtune_tuners PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(auvtune_tuners PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt Ceres::ceres)
-
-# bench/app/: the auvtune command-line application (simulate, tune, compare, reproduce).
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS bench/app/*.cpp)
-add_library(auvtune_app STATIC ${APP_SOURCES})
-target_link_libraries(auvtune_app PUBLIC auvtune_core auvtune_tuners CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(auvtune_app PUBLIC AUVTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-if(MPI_CXX_FOUND)
-  target_link_libraries(auvtune_app PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(auvtune_app PUBLIC AUVTUNE_HAVE_MPI=1)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET GLOBAL tomlplusplus)
+if(AUVTUNE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
 endif()
 
-add_executable(auvtune bench/auvtune.cpp)
-target_link_libraries(auvtune PRIVATE auvtune_app)
+# ---------------------------------------------------------------------------------------
+# One target per layer, explicit sources, each linking only the layers below it
+# (tests/layering_test.py checks the #include lines against the same order).
+#   support → paper → plant → controllers → closed_loop → objectives → experiments
+#   → reports → cli;  tuners depends on support only.
+# ---------------------------------------------------------------------------------------
+set(AUVTUNE_INCLUDE_DIR "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/auvtune>")
 
-# bench/*_benchmark.cpp: Google Benchmark binaries.
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*_benchmark.cpp)
-foreach(src ${BENCH_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE auvtune_app benchmark::benchmark ${FUZZYLITE_LIB})
-  target_include_directories(${name} PRIVATE ${FUZZYLITE_INCLUDE})
+function(auvtune_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(auvtune_${name} STATIC ${L_SOURCES})
+  add_library(auvtune::${name} ALIAS auvtune_${name})
+  set_target_properties(auvtune_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(auvtune_${name} PUBLIC ${AUVTUNE_INCLUDE_DIR})
+  target_link_libraries(auvtune_${name} PUBLIC ${L_DEPS})
+endfunction()
+
+# support/: CSV, number format, all-or-nothing files, ordered parallel-for, data folder.
+auvtune_layer(support SOURCES support/data_dir.cpp DEPS OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+target_compile_definitions(auvtune_support PRIVATE
+  AUVTUNE_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/auvtune")
+# paper/: the paper's printed tables, read from paper/*.csv.
+auvtune_layer(paper SOURCES paper/paper_data.cpp DEPS auvtune_support Eigen3::Eigen)
+# plant/ + controllers/: header templates (the model and the laws) on any scalar type.
+add_library(auvtune_controllers INTERFACE)
+add_library(auvtune::controllers ALIAS auvtune_controllers)
+set_target_properties(auvtune_controllers PROPERTIES EXPORT_NAME controllers)
+target_include_directories(auvtune_controllers INTERFACE ${AUVTUNE_INCLUDE_DIR})
+target_link_libraries(auvtune_controllers INTERFACE auvtune_paper Eigen3::Eigen)
+# closed_loop/: scenario (+ file), indices, rollout, batched rollout, family registry.
+auvtune_layer(closed_loop
+  SOURCES closed_loop/scenario_file.cpp closed_loop/batch_rollout.cpp closed_loop/controller_family.cpp
+  DEPS auvtune_controllers PkgConfig::TOMLPP OpenMP::OpenMP_CXX)
+# tuners/: box-constrained minimisers; know nothing about vehicles.
+auvtune_layer(tuners
+  SOURCES tuners/ceres_tuner.cpp tuners/evaluation_budget.cpp tuners/nlopt_tuner.cpp tuners/pso.cpp tuners/tuner_options.cpp
+          tuners/random_search.cpp tuners/trace.cpp tuners/tuner.cpp tuners/tuner_registry.cpp
+  DEPS auvtune_support Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt Ceres::ceres)
+# objectives/: θ ↦ ITAE sum of a closed-loop rollout, as a tuner objective (+ Jet gradient).
+auvtune_layer(objectives
+  SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp
+  DEPS auvtune_closed_loop auvtune_tuners Ceres::ceres)
+# experiments/: tuning runs, tournaments, reproduction studies; write CSV/JSON.
+auvtune_layer(experiments
+  SOURCES experiments/tuning_run.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
+          experiments/reproduce_run.cpp experiments/parameters_io.cpp
+  DEPS auvtune_objectives nlohmann_json::nlohmann_json)
+if(MPI_CXX_FOUND)
+  target_link_libraries(auvtune_experiments PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(auvtune_experiments PUBLIC AUVTUNE_HAVE_MPI=1)
+endif()
+# reports/: tables, plots, markdown from the files experiments wrote (never simulate).
+auvtune_layer(reports
+  SOURCES reports/compare_report.cpp reports/compare_stats.cpp reports/report_reproduction.cpp
+  DEPS auvtune_experiments)
+# cli/: the auvtune command.
+auvtune_layer(cli
+  SOURCES cli/cli.cpp cli/simulate_command.cpp cli/tune_command.cpp cli/compare_command.cpp
+          cli/reproduce_command.cpp
+  DEPS auvtune_reports CLI11::CLI11)
+target_compile_definitions(auvtune_cli PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
+
+add_executable(auvtune cli/main.cpp)
+target_link_libraries(auvtune PRIVATE auvtune_cli)
+
+# The data the programs read at run time, copied beside the binaries of the build tree
+# (support/data_dir.hpp looks in <binary dir>/share/auvtune).
+set(AUVTUNE_PAPER_FILES paper/table2.csv paper/table3.csv paper/table4.csv paper/bounds.csv)
+foreach(f ${AUVTUNE_PAPER_FILES})
+  configure_file(${f} ${PROJECT_BINARY_DIR}/share/auvtune/${f} COPYONLY)
 endforeach()
+configure_file(scenarios/paper.toml ${PROJECT_BINARY_DIR}/share/auvtune/scenarios/paper.toml COPYONLY)
 
-# tests/*_test.cpp: one GoogleTest binary per file, discovered by ctest.
-enable_testing()
-include(GoogleTest)
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
-foreach(src ${TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE auvtune_app GTest::gtest GTest::gtest_main ${FUZZYLITE_LIB})
-  target_include_directories(${name} PRIVATE ${FUZZYLITE_INCLUDE})
-  target_compile_definitions(${name} PRIVATE AUVTUNE_BINARY="$<TARGET_FILE:auvtune>")
-  add_dependencies(${name} auvtune)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# ---------------------------------------------------------------------------------------
+# Install: libraries, headers, the CLI, the data; an exported auvtune:: package.
+# ---------------------------------------------------------------------------------------
+set(AUVTUNE_LAYERS support paper controllers closed_loop tuners objectives experiments reports cli)
+set(AUVTUNE_TARGETS)
+foreach(layer ${AUVTUNE_LAYERS})
+  list(APPEND AUVTUNE_TARGETS auvtune_${layer})
 endforeach()
+install(TARGETS ${AUVTUNE_TARGETS} EXPORT auvtuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS auvtune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir support paper plant controllers closed_loop tuners objectives experiments reports cli)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/auvtune/${dir}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(FILES ${AUVTUNE_PAPER_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/paper)
+install(FILES scenarios/paper.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/scenarios)
+install(EXPORT auvtuneTargets NAMESPACE auvtune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
+configure_package_config_file(cmake/auvtuneConfig.cmake.in ${PROJECT_BINARY_DIR}/auvtuneConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/auvtuneConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/auvtuneConfig.cmake ${PROJECT_BINARY_DIR}/auvtuneConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
 
-# bench/callgrind_rollout.cpp: a fixed short rollout workload whose instruction count under
-# valgrind's callgrind is a deterministic regression check against a committed baseline
-# (scripts/callgrind_check.sh, results/bench/callgrind_baseline.txt; skipped without valgrind).
-add_executable(callgrind_rollout bench/callgrind_rollout.cpp)
-target_link_libraries(callgrind_rollout PRIVATE auvtune_core)
-add_test(NAME callgrind_regression
-         COMMAND ${CMAKE_SOURCE_DIR}/scripts/callgrind_check.sh $<TARGET_FILE:callgrind_rollout>)
-set_tests_properties(callgrind_regression PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# ---------------------------------------------------------------------------------------
+# Benchmarks and tests (optional; the library and the CLI need neither).
+# ---------------------------------------------------------------------------------------
+if(AUVTUNE_BUILD_TESTS OR AUVTUNE_BUILD_BENCHMARKS)
+  find_library(FUZZYLITE_LIB NAMES fuzzylite REQUIRED)
+  find_path(FUZZYLITE_INCLUDE fl/Headers.h REQUIRED)
+endif()
+
+if(AUVTUNE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  foreach(name rollout_benchmark controller_step_benchmark fuzzy_inference_benchmark)
+    add_executable(${name} bench/${name}.cpp)
+    target_link_libraries(${name} PRIVATE auvtune_objectives benchmark::benchmark ${FUZZYLITE_LIB})
+    target_include_directories(${name} PRIVATE ${FUZZYLITE_INCLUDE})
+  endforeach()
+  # A fixed short rollout workload whose instruction count under valgrind's callgrind is a
+  # deterministic regression check against a committed baseline (scripts/callgrind_check.sh).
+  add_executable(callgrind_rollout bench/callgrind_rollout.cpp)
+  target_link_libraries(callgrind_rollout PRIVATE auvtune_closed_loop)
+endif()
+
+if(AUVTUNE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+  foreach(src ${TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE auvtune_cli GTest::gtest GTest::gtest_main ${FUZZYLITE_LIB})
+    target_include_directories(${name} PRIVATE ${FUZZYLITE_INCLUDE})
+    target_compile_definitions(${name} PRIVATE AUVTUNE_BINARY="$<TARGET_FILE:auvtune>"
+                               AUVTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(${name} auvtune)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  # The layers only depend downward: every #include checked against the declared order.
+  add_test(NAME layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layering_test.py
+                                 ${PROJECT_SOURCE_DIR})
+  if(AUVTUNE_BUILD_BENCHMARKS)
+    add_test(NAME callgrind_regression
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/callgrind_check.sh $<TARGET_FILE:callgrind_rollout>)
+    set_tests_properties(callgrind_regression PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endif()
+  # `cmake --install` into a prefix, then a consumer project built with find_package.
+  add_test(NAME install_consumer
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR}/tests/install_consumer)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

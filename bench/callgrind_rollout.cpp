@@ -10,31 +10,36 @@
 #include <cstdio>
 #include <vector>
 
-#include "controllers/controller_family.hpp"
-#include "plant/batch_rollout.hpp"
+#include "closed_loop/controller_family.hpp"
+#include "closed_loop/batch_rollout.hpp"
 
 namespace {
 double g_sink = 0.0;
 }
 
+// The paper's parameter set, read from paper/table3.csv before the measured region (file
+// reading is not what this check is about).
+Eigen::VectorXd g_theta;
+
 extern "C" __attribute__((noinline)) void callgrind_workload() {
   using namespace auvtune;
   Scenario s;
   s.horizon_s = 2.0;
-  const Eigen::VectorXd theta = named_parameters(ControllerFamily::kSmc, "paper-smc");
-  const Indices<double> scalar = simulate(ControllerFamily::kSmc, s, theta);
+  const Eigen::VectorXd theta = g_theta;
+  const Indices<double> scalar = simulate(parse_family("smc"), s, theta);
   std::vector<Eigen::VectorXd> population;
   for (int m = 0; m < 8; ++m) {
     Eigen::VectorXd t = theta;
     t[3] += 0.5 * m;  // k_x = 5, 5.5, ..., 8.5
     population.push_back(t);
   }
-  const std::vector<Indices<double>> batch = simulate_batch(ControllerFamily::kSmc, s, population, 1);
+  const std::vector<Indices<double>> batch = simulate_batch(parse_family("smc"), s, population, 1);
   g_sink = scalar.objective;
   for (const Indices<double>& r : batch) g_sink += r.objective;
 }
 
 int main() {
+  g_theta = auvtune::named_parameters(auvtune::parse_family("smc"), "paper-smc");
   callgrind_workload();
   std::printf("callgrind_rollout: objective sum %.17g\n", g_sink);
   return 0;

@@ -13,12 +13,14 @@
 
 #include <vector>
 
-#include "controllers/controller_family.hpp"
+#include "closed_loop/controller_family.hpp"
 #include "controllers/fsmc.hpp"
 #include "controllers/fsmc_lanes.hpp"
 #include "controllers/smc.hpp"
 #include "controllers/super_twisting.hpp"
-#include "plant/batch_rollout.hpp"
+#include "closed_loop/batch_rollout.hpp"
+#include "closed_loop/registered_laws.hpp"
+#include "bench/bench_parameters.hpp"
 
 namespace {
 
@@ -26,18 +28,7 @@ using namespace auvtune;
 
 constexpr int kPoints = 4096;  // power of two: cheap cycling
 
-Eigen::VectorXd theta_of(ControllerFamily family) {
-  switch (family) {
-    case ControllerFamily::kSmc: return named_parameters(family, "paper-smc");
-    case ControllerFamily::kSta: return named_parameters(family, "paper-sta-pso");
-    case ControllerFamily::kFsmc: {
-      Eigen::VectorXd t(18);
-      t << 1, 3, 6, 1, 3, 6, 1, 2, 4, 5, 20, 60, 10, 40, 140, 1, 5, 20;
-      return t;
-    }
-  }
-  return {};
-}
+Eigen::VectorXd theta_of(ControllerFamily family) { return bench::representative_theta(family); }
 
 // The (ζ, ν, t) samples of a nominal trajectory.
 struct Sample {
@@ -49,7 +40,7 @@ const std::vector<Sample>& samples() {
   static const std::vector<Sample> v = [] {
     const Scenario s;
     Trace trace;
-    simulate(ControllerFamily::kSmc, s, theta_of(ControllerFamily::kSmc), &trace, 10);
+    simulate(parse_family("smc"), s, theta_of(parse_family("smc")), &trace, 10);
     std::vector<Sample> out;
     for (int i = 0; i < kPoints; ++i) {
       const TraceRow& row = trace[static_cast<size_t>(i) % trace.size()];
@@ -77,7 +68,7 @@ void BM_ControllerStep(benchmark::State& state, ControllerFamily family) {
   const Eigen::VectorXd theta = theta_of(family);
   std::vector<ControlPoint<double>> points;
   for (const Sample& x : samples()) points.push_back(make_point<double>(s, x.t_s, x.pose, x.nu));
-  C<double> controller(s, theta.data());
+  C<double> controller(s.controller_settings(), theta.data());
   double xc[C<double>::kStates > 0 ? C<double>::kStates : 1] = {};
   LawOutput<double, C<double>::kStates> out;
   size_t i = 0;
@@ -112,7 +103,7 @@ void BM_ControllerStepLanes(benchmark::State& state, ControllerFamily family) {
   }
   std::vector<L> theta_lanes;
   for (int k = 0; k < theta.size(); ++k) theta_lanes.push_back(L(theta[k]));
-  C<L> controller(s, theta_lanes.data());
+  C<L> controller(s.controller_settings(), theta_lanes.data());
   L xc[C<L>::kStates > 0 ? C<L>::kStates : 1];
   for (L& x : xc) x = L(0.0);
   LawOutput<L, C<L>::kStates> out;
@@ -127,14 +118,16 @@ void BM_ControllerStepLanes(benchmark::State& state, ControllerFamily family) {
 }
 
 const bool kRegistered = [] {
-  benchmark::RegisterBenchmark("BM_ControllerStep/smc", BM_ControllerStep<Smc>, ControllerFamily::kSmc);
-  benchmark::RegisterBenchmark("BM_ControllerStep/sta", BM_ControllerStep<SuperTwisting>, ControllerFamily::kSta);
-  benchmark::RegisterBenchmark("BM_ControllerStep/fsmc", BM_ControllerStep<Fsmc>, ControllerFamily::kFsmc);
-  benchmark::RegisterBenchmark("BM_ControllerStepLanes/smc", BM_ControllerStepLanes<Smc>, ControllerFamily::kSmc);
+  benchmark::RegisterBenchmark("BM_ControllerStep/smc", BM_ControllerStep<Smc>, parse_family("smc"));
+  benchmark::RegisterBenchmark("BM_ControllerStep/sta", BM_ControllerStep<SuperTwisting>, parse_family("sta"));
+  benchmark::RegisterBenchmark("BM_ControllerStep/fsmc", BM_ControllerStep<Fsmc>, parse_family("fsmc"));
+  benchmark::RegisterBenchmark("BM_ControllerStepLanes/smc", BM_ControllerStepLanes<Smc>, parse_family("smc"));
   benchmark::RegisterBenchmark("BM_ControllerStepLanes/sta", BM_ControllerStepLanes<SuperTwisting>,
-                               ControllerFamily::kSta);
+                               parse_family("sta"));
   benchmark::RegisterBenchmark("BM_ControllerStepLanes/fsmc", BM_ControllerStepLanes<Fsmc>,
-                               ControllerFamily::kFsmc);
+                               parse_family("fsmc"));
+  benchmark::RegisterBenchmark("BM_ControllerStep/pid", BM_ControllerStep<Pid>, parse_family("pid"));
+  benchmark::RegisterBenchmark("BM_ControllerStepLanes/pid", BM_ControllerStepLanes<Pid>, parse_family("pid"));
   return true;
 }();
 

@@ -23,41 +23,20 @@
 #include <random>
 #include <vector>
 
+#include "objectives/jet_scalar.hpp"
+#include "bench/bench_parameters.hpp"
 #include "bench/naive_rollout.hpp"
-#include "controllers/controller_family.hpp"
-#include "controllers/fsmc.hpp"
-#include "controllers/smc.hpp"
-#include "controllers/super_twisting.hpp"
+#include "closed_loop/controller_family.hpp"
+#include "closed_loop/registered_laws.hpp"
 #include "objectives/auv_objective.hpp"
-#include "plant/batch_rollout.hpp"
+#include "closed_loop/batch_rollout.hpp"
 
 namespace {
 
 using namespace auvtune;
 
-Eigen::VectorXd fsmc_theta() {
-  Eigen::VectorXd t(18);
-  t << 1, 3, 6, 1, 3, 6, 1, 2, 4, 5, 20, 60, 10, 40, 140, 1, 5, 20;
-  return t;
-}
-
-Eigen::VectorXd theta_of(ControllerFamily family) {
-  switch (family) {
-    case ControllerFamily::kSmc: return named_parameters(family, "paper-smc");
-    case ControllerFamily::kSta: return named_parameters(family, "paper-sta-pso");
-    case ControllerFamily::kFsmc: return fsmc_theta();
-  }
-  return {};
-}
-
-template <template <typename> class C>
-constexpr ControllerFamily family_of();
-template <>
-constexpr ControllerFamily family_of<Smc>() { return ControllerFamily::kSmc; }
-template <>
-constexpr ControllerFamily family_of<SuperTwisting>() { return ControllerFamily::kSta; }
-template <>
-constexpr ControllerFamily family_of<Fsmc>() { return ControllerFamily::kFsmc; }
+using bench::family_of;
+Eigen::VectorXd theta_of(ControllerFamily family) { return bench::representative_theta(family); }
 
 void set_rates(benchmark::State& state, double rollouts, long steps_per_rollout) {
   state.SetItemsProcessed(static_cast<int64_t>(rollouts * static_cast<double>(steps_per_rollout)));
@@ -82,6 +61,7 @@ void BM_RolloutDouble(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_RolloutDouble, Smc)->Name("BM_RolloutDouble/smc")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RolloutDouble, SuperTwisting)->Name("BM_RolloutDouble/sta")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RolloutDouble, Fsmc)->Name("BM_RolloutDouble/fsmc")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RolloutDouble, Pid)->Name("BM_RolloutDouble/pid")->Unit(benchmark::kMillisecond);
 
 template <template <typename> class C, int kN>
 void BM_RolloutJet(benchmark::State& state) {
@@ -99,12 +79,13 @@ void BM_RolloutJet(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_RolloutJet, Smc, 6)->Name("BM_RolloutJet/smc")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RolloutJet, SuperTwisting, 9)->Name("BM_RolloutJet/sta")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RolloutJet, Fsmc, 18)->Name("BM_RolloutJet/fsmc")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RolloutJet, Pid, 9)->Name("BM_RolloutJet/pid")->Unit(benchmark::kMillisecond);
 
 void BM_RolloutNaive(benchmark::State& state, ControllerFamily family) {
   const Scenario s;
   const Eigen::VectorXd theta = theta_of(family);
   std::unique_ptr<naive::Controller> controller;
-  if (family == ControllerFamily::kSmc) controller = std::make_unique<naive::Smc>(theta.data());
+  if (family == parse_family("smc")) controller = std::make_unique<naive::Smc>(theta.data());
   else controller = std::make_unique<naive::Sta>(theta.data());
   double objective = 0;
   for (auto _ : state) {
@@ -118,8 +99,8 @@ void BM_RolloutNaive(benchmark::State& state, ControllerFamily family) {
   state.counters["objective"] = objective;
   state.counters["rel_diff_vs_simulate"] = std::abs(objective - reference) / reference;
 }
-BENCHMARK_CAPTURE(BM_RolloutNaive, smc, ControllerFamily::kSmc)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RolloutNaive, sta, ControllerFamily::kSta)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RolloutNaive, smc, parse_family("smc"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RolloutNaive, sta, parse_family("sta"))->Unit(benchmark::kMillisecond);
 
 std::vector<Eigen::VectorXd> population(ControllerFamily family, const Scenario& s, int size) {
   const ParameterSpec spec = parameter_spec(family, s);
@@ -169,13 +150,15 @@ void BM_Population(benchmark::State& state, ControllerFamily family, bool batche
   }
   set_rates(state, static_cast<double>(state.iterations()) * kPopulation, s.steps());
 }
-BENCHMARK_CAPTURE(BM_Population, smc, ControllerFamily::kSmc, true)
+BENCHMARK_CAPTURE(BM_Population, smc, parse_family("smc"), true)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Population, sta, ControllerFamily::kSta, true)
+BENCHMARK_CAPTURE(BM_Population, sta, parse_family("sta"), true)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Population, fsmc, ControllerFamily::kFsmc, true)
+BENCHMARK_CAPTURE(BM_Population, fsmc, parse_family("fsmc"), true)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Population, smc_scalar_loop, ControllerFamily::kSmc, false)
+BENCHMARK_CAPTURE(BM_Population, pid, parse_family("pid"), true)
+    ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Population, smc_scalar_loop, parse_family("smc"), false)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

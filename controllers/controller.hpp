@@ -1,4 +1,4 @@
-// What every controller of the suite looks like to the rollout (plant/rollout.hpp).
+// What every controller of the suite looks like to the rollout (closed_loop/rollout.hpp).
 //
 // A controller is a class template Controller<S> over the scalar type S (double, a
 // ceres::Jet, or the SIMD lane pack), built per rollout from the scenario and a flat
@@ -15,11 +15,12 @@
 //   Vec3<S> lambda_in_force() const, k_in_force() const;   // gains, for the trace
 //
 // The parameter vector's length, names and bounds belong to the controller family
-// (controllers/controller_family.hpp); nobody else hard-codes them.
+// (closed_loop/controller_family.hpp); nobody else hard-codes them.
 #pragma once
 
 #include "plant/auv_model.hpp"
-#include "plant/scenario.hpp"
+#include "controllers/controller_settings.hpp"
+#include "plant/reference.hpp"
 
 namespace auvtune {
 

@@ -8,8 +8,10 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "controllers/controller.hpp"
+#include "controllers/parameter_spec.hpp"
 #include "controllers/fuzzy_scheduler.hpp"
 
 namespace auvtune {
@@ -30,14 +32,31 @@ inline ChannelSchedule<S> fsmc_schedule(const S& a, const S& b, const std::array
 template <typename S>
 class Fsmc {
  public:
+  static constexpr const char* kName = "fsmc";
+  static constexpr const char* kLabel = "FSMC-PSO";
+  static constexpr const char* kDescription = "fuzzy-scheduled sliding mode (18 output peaks of lambda and k)";
+  static constexpr int kIohId = 3;
   static constexpr int kParameters = 18;
+  // The 18 output-term peaks, each bounded by its output universe.
+  static ParameterSpec parameters(const ControllerSettings& settings) {
+    ParameterSpec spec;
+    const FuzzySettings& fz = settings.fuzzy;
+    for (const char* out : {"lambda", "k"}) {
+      const bool is_lambda = std::string(out) == "lambda";
+      for (const char* c : {"x", "y", "psi"})
+        for (const char* term : {"L", "M", "H"})
+          spec.add(std::string(out) + "_" + c + "_" + term, is_lambda ? fz.lambda_lo : fz.k_lo,
+                   is_lambda ? fz.lambda_hi : fz.k_hi);
+    }
+    return spec;
+  }
   static constexpr int kStates = 0;
 
-  Fsmc(const Scenario& scenario, const S* theta)
-      : model_(scenario.controller_model),
-        fuzzy_(scenario.fuzzy),
-        boundary_layer_(scenario.boundary_layer),
-        inv_h_(1.0 / scenario.step_s) {
+  Fsmc(const ControllerSettings& settings, const S* theta)
+      : model_(settings.model),
+        fuzzy_(settings.fuzzy),
+        boundary_layer_(settings.boundary_layer),
+        inv_h_(1.0 / settings.step_s) {
     for (int c = 0; c < 3; ++c)
       for (int t = 0; t < 3; ++t) {
         lambda_peaks_[c][t] = theta[3 * c + t];

@@ -4,7 +4,7 @@
 // so lane l computes the scalar bits. Sampled centroid (a reference mode with loops and
 // branches): lane by lane through the scalar fsmc_schedule<double>.
 //
-// NOT YET INCLUDED by plant/batch_rollout.cpp: Fsmc<Lanes<N>> compiles only once
+// NOT YET INCLUDED by closed_loop/batch_rollout.cpp: Fsmc<Lanes<N>> compiles only once
 // controllers/fuzzy_scheduler.hpp branches through select() (fuzzy_detail::min_, max_,
 // clamp_, sort3_ as compare-exchange, the t* choice in segment_shape_moments and the
 // "no rule fired" midpoint in centroid_from_moments) — selection only, so the double and

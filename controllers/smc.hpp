@@ -6,20 +6,29 @@
 #pragma once
 
 #include "controllers/controller.hpp"
+#include "controllers/parameter_spec.hpp"
+#include "paper/paper_data.hpp"
 
 namespace auvtune {
 
 template <typename S>
 class Smc {
  public:
+  static constexpr const char* kName = "smc";
+  static constexpr const char* kLabel = "SMC-PSO";  // the paper's label of the tuned law
+  static constexpr const char* kDescription = "classical sliding mode, w = w_eq - K sign(s) (6 gains)";
+  static constexpr int kIohId = 1;
   static constexpr int kParameters = 6;
+  // The paper's PSO search box for SMC-PSO (paper/bounds.csv).
+  static ParameterSpec parameters(const ControllerSettings&) {
+    const PaperBounds& b = paper_bounds("SMC-PSO");
+    return ParameterSpec{b.names, b.lower, b.upper};
+  }
   // ∫e for the integral surface; with the proportional surface its rate is 0.
   static constexpr int kStates = 3;
 
-  Smc(const Scenario& scenario, const S* theta)
-      : model_(scenario.controller_model),
-        surface_(scenario.surface),
-        boundary_layer_(scenario.boundary_layer) {
+  Smc(const ControllerSettings& settings, const S* theta)
+      : model_(settings.model), surface_(settings.surface), boundary_layer_(settings.boundary_layer) {
     for (int i = 0; i < 3; ++i) {
       lambda_[i] = theta[i];
       k_[i] = theta[3 + i];

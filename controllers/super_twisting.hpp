@@ -7,17 +7,28 @@
 #pragma once
 
 #include "controllers/controller.hpp"
+#include "controllers/parameter_spec.hpp"
+#include "paper/paper_data.hpp"
 
 namespace auvtune {
 
 template <typename S>
 class SuperTwisting {
  public:
+  static constexpr const char* kName = "sta";
+  static constexpr const char* kLabel = "STA-PSO";
+  static constexpr const char* kDescription = "super-twisting sliding mode (9 gains: lambda, k1, k2)";
+  static constexpr int kIohId = 2;
   static constexpr int kParameters = 9;
+  // The paper's PSO search box for STA-PSO (paper/bounds.csv).
+  static ParameterSpec parameters(const ControllerSettings&) {
+    const PaperBounds& b = paper_bounds("STA-PSO");
+    return ParameterSpec{b.names, b.lower, b.upper};
+  }
   static constexpr int kStates = 3;  // z
 
-  SuperTwisting(const Scenario& scenario, const S* theta)
-      : model_(scenario.controller_model), boundary_layer_(scenario.boundary_layer) {
+  SuperTwisting(const ControllerSettings& settings, const S* theta)
+      : model_(settings.model), boundary_layer_(settings.boundary_layer) {
     for (int i = 0; i < 3; ++i) {
       lambda_[i] = theta[i];
       k1_[i] = theta[3 + i];

@@ -1,12 +1,11 @@
 // Jet instantiations of the rollout (the cost of a gradient): kept in one translation
-// unit because they are slow to compile.
-#include <ceres/jet.h>
+// unit because they are slow to compile. One per registered law (closed_loop/registered_laws.hpp).
+#include "objectives/jet_scalar.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
-#include "controllers/smc.hpp"
-#include "controllers/super_twisting.hpp"
-#include "controllers/fsmc_dispatch.hpp"
+#include "closed_loop/registered_laws.hpp"
 #include "objectives/auv_objective.hpp"
 
 namespace auvtune {
@@ -32,22 +31,24 @@ double jet_gradient(const Scenario& scenario, const Eigen::VectorXd& theta, Eige
   return r.objective.a;
 }
 
-}  // namespace
-
-double fsmc_objective_gradient(const Scenario& scenario, const Eigen::VectorXd& theta,
-                               Eigen::VectorXd* gradient) {
-  return jet_gradient<18, Fsmc>(scenario, theta, gradient);
+template <template <typename> class... Laws>
+double dispatch(LawList<Laws...>, ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
+                Eigen::VectorXd* gradient) {
+  double value = 0.0;
+  const bool found = ((family->name == Laws<double>::kName
+                           ? (value = jet_gradient<Laws<double>::kParameters, Laws>(scenario, theta, gradient), true)
+                           : false) ||
+                      ...);
+  if (!found) throw std::logic_error("no Jet rollout registered for controller " + family->name);
+  return value;
 }
+
+}  // namespace
 
 double objective_gradient(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                           Eigen::VectorXd* gradient) {
   check_parameters(family, scenario, theta);
-  switch (family) {
-    case ControllerFamily::kSmc: return jet_gradient<6, Smc>(scenario, theta, gradient);
-    case ControllerFamily::kSta: return jet_gradient<9, SuperTwisting>(scenario, theta, gradient);
-    case ControllerFamily::kFsmc: return fsmc_objective_gradient(scenario, theta, gradient);
-  }
-  return 0.0;
+  return dispatch(RegisteredLaws{}, family, scenario, theta, gradient);
 }
 
 }  // namespace auvtune

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "plant/batch_rollout.hpp"
+#include "closed_loop/batch_rollout.hpp"
 
 namespace auvtune {
 
@@ -20,7 +20,7 @@ double AuvObjective::evaluate(const Eigen::VectorXd& theta) const {
 }
 
 // The population in chunks of kBatchLanes SIMD lanes spread over `threads` OpenMP threads
-// (plant/batch_rollout.hpp): each value is bit-identical to evaluate(population[i]), so
+// (closed_loop/batch_rollout.hpp): each value is bit-identical to evaluate(population[i]), so
 // the result depends neither on `threads` nor on how the population is chunked.
 void AuvObjective::evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                                   int threads) const {

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "controllers/controller_family.hpp"
+#include "closed_loop/controller_family.hpp"
 #include "tuners/objective.hpp"
 
 namespace auvtune {

@@ -1,5 +1,5 @@
 // A pack of N doubles advanced in lockstep: the scalar type of the batched rollout
-// (plant/batch_rollout.hpp). Lane l of every value belongs to rollout l of the batch.
+// (closed_loop/batch_rollout.hpp). Lane l of every value belongs to rollout l of the batch.
 //
 // Every operation is the IEEE double operation applied lane by lane (+, −, ×, /, sqrt,
 // |·|, comparisons, blends), so lane l computes exactly the bits that the same template

@@ -6,17 +6,25 @@
 // could round differently), and why the build disables FMA contraction.
 #pragma once
 
-#include <ceres/jet.h>
-
 #include <cmath>
 #include <type_traits>
 
 namespace auvtune {
 
+// Dual numbers (value `a`, derivative vector `v`, constructor S(a, v)) are the one scalar
+// kind whose elementary functions differ from the double-like ones below. The model knows
+// no dual-number library: a header of a higher layer specialises this trait for its type
+// (objectives/jet_scalar.hpp does it for ceres::Jet) before instantiating anything with it.
 template <typename T>
 struct IsJet : std::false_type {};
-template <typename T, int N>
-struct IsJet<ceres::Jet<T, N>> : std::true_type {};
+
+// True for a type that looks like a dual number; used to catch a missing IsJet
+// specialisation at compile time instead of silently taking the double-like branch.
+template <typename S>
+concept DualLike = requires(const S& x) {
+  x.a;
+  x.v;
+};
 
 // Round to the nearest integer (ties to even) for |y| < 2^51, by the 1.5·2^52 trick:
 // pure IEEE additions, identical on every lane and in scalar code.
@@ -74,6 +82,7 @@ inline void sin_cos(const S& x, S* sin_x, S* cos_x) {
     *sin_x = S(s, c * x.v);
     *cos_x = S(c, -s * x.v);
   } else {
+    static_assert(!DualLike<S>, "include objectives/jet_scalar.hpp before instantiating with a Jet");
     sin_cos_kernel(x, sin_x, cos_x);
   }
 }

@@ -1,4 +1,4 @@
-// The batched rollout (plant/batch_rollout.hpp) is bit-identical to simulate() for every
+// The batched rollout (closed_loop/batch_rollout.hpp) is bit-identical to simulate() for every
 // member of a population: every index, the objective, the non-finite flag and
 // steps_completed, for each controller family and both controller modes, with a
 // disturbance, ragged population sizes (tails of every chunk width) and diverging θ.
@@ -13,9 +13,9 @@
 #include <tuple>
 #include <vector>
 
-#include "controllers/controller_family.hpp"
+#include "closed_loop/controller_family.hpp"
 #include "objectives/auv_objective.hpp"
-#include "plant/batch_rollout.hpp"
+#include "closed_loop/batch_rollout.hpp"
 
 namespace auvtune {
 namespace {
@@ -45,7 +45,7 @@ void expect_identical(const Indices<double>& scalar, const Indices<double>& batc
 
 // A θ whose closed loop is unstable under RK4 at h = 1 ms: λ h ≫ 2.8 on every channel.
 // FSMC has none: its scheduler clamps every peak into the output universes (λ ≤ 10).
-bool can_diverge(ControllerFamily family) { return family != ControllerFamily::kFsmc; }
+bool can_diverge(ControllerFamily family) { return family != parse_family("fsmc"); }
 Eigen::VectorXd diverging_theta(ControllerFamily family, const Scenario& scenario) {
   const ParameterSpec spec = parameter_spec(family, scenario);
   Eigen::VectorXd theta = spec.upper;
@@ -138,8 +138,8 @@ std::string param_name(const ::testing::TestParamInfo<BatchRollout::ParamType>& 
 }
 
 INSTANTIATE_TEST_SUITE_P(FamiliesAndModes, BatchRollout,
-                         ::testing::Combine(::testing::Values(ControllerFamily::kSmc, ControllerFamily::kSta,
-                                                              ControllerFamily::kFsmc),
+                         ::testing::Combine(::testing::Values(parse_family("smc"), parse_family("sta"),
+                                                              parse_family("fsmc")),
                                             ::testing::Values(ControllerMode::kContinuous,
                                                               ControllerMode::kSampled)),
                          param_name);
@@ -151,7 +151,7 @@ TEST(BatchRollout, SaturationCurrentAndBoundaryLayerPathsMatch) {
   s.disturbance.current_speed_mps = 0.3;
   s.disturbance.current_direction_rad = 1.0;
   s.boundary_layer = 0.05;
-  for (ControllerFamily family : {ControllerFamily::kSmc, ControllerFamily::kSta}) {
+  for (ControllerFamily family : {parse_family("smc"), parse_family("sta")}) {
     const std::vector<Eigen::VectorXd> population = random_population(family, s, kBatchLanes, 5);
     const std::vector<Indices<double>> batched = simulate_batch(family, s, population, 1);
     for (int m = 0; m < kBatchLanes; ++m)
@@ -164,17 +164,17 @@ TEST(BatchRollout, FsmcSampledCentroidReferenceModeMatches) {
   Scenario s = short_disturbed(ControllerMode::kContinuous);
   s.horizon_s = 0.5;
   s.fuzzy.centroid = CentroidKind::kSampled;
-  const std::vector<Eigen::VectorXd> population = random_population(ControllerFamily::kFsmc, s, kBatchLanes + 1, 9);
-  const std::vector<Indices<double>> batched = simulate_batch(ControllerFamily::kFsmc, s, population, 2);
+  const std::vector<Eigen::VectorXd> population = random_population(parse_family("fsmc"), s, kBatchLanes + 1, 9);
+  const std::vector<Indices<double>> batched = simulate_batch(parse_family("fsmc"), s, population, 2);
   for (size_t m = 0; m < population.size(); ++m)
-    expect_identical(simulate(ControllerFamily::kFsmc, s, population[m]), batched[m], "member " + std::to_string(m));
+    expect_identical(simulate(parse_family("fsmc"), s, population[m]), batched[m], "member " + std::to_string(m));
 }
 
 TEST(BatchRollout, RejectsTheLowestIndexedInvalidThetaBeforeRunning) {
   const Scenario s = short_disturbed(ControllerMode::kContinuous);
-  std::vector<Eigen::VectorXd> population = random_population(ControllerFamily::kSmc, s, 4, 1);
+  std::vector<Eigen::VectorXd> population = random_population(parse_family("smc"), s, 4, 1);
   population[2] = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(simulate_batch(ControllerFamily::kSmc, s, population, 2), std::invalid_argument);
+  EXPECT_THROW(simulate_batch(parse_family("smc"), s, population, 2), std::invalid_argument);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(Simulate, JsonHasTheDocumentedShape) {
 }
 
 TEST(Simulate, ScenarioFileGivesTheSameAsTheBuiltInDefaults) {
-  const std::string file = std::string(AUVTUNE_SOURCE_DIR) + "/scenarios/paper.toml";
+  const std::string file = std::string(AUVTUNE_TEST_SOURCE_DIR) + "/scenarios/paper.toml";
   const CliRun a = run("simulate --controller sta --params paper-sta-pso --set horizon=2 --json");
   const CliRun b = run("simulate --controller sta --params paper-sta-pso --scenario " + file + " --set horizon=2 --json");
   ASSERT_EQ(a.exit_code, 0) << a.output;

@@ -17,7 +17,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "bench/app/compare_stats.hpp"
+#include "reports/compare_stats.hpp"
 
 namespace {
 
@@ -69,10 +69,11 @@ int count_files_named(const fs::path& dir, const std::string& name) {
   return n;
 }
 
-// A tiny tournament: 3 controllers x 6 tuners (3 stochastic x 3 seeds + 3 deterministic
-// once) = 36 runs of 40 evaluations on a 1 s horizon.
+// A tiny tournament: every registered controller family (4: smc, sta, fsmc, pid) x 6 tuners
+// (3 stochastic x 3 seeds + 3 deterministic
+// once) = 48 runs of 40 evaluations on a 1 s horizon.
 const std::string kTiny = " --quick --budget 40 --horizon 1 --seeds 3 --threads 2 --quiet ";
-constexpr int kTinyRuns = 36;
+constexpr int kTinyRuns = 48;
 
 void expect_same_tables(const fs::path& a, const fs::path& b) {
   for (const std::string sub : {"tables", "ioh"}) {

@@ -2,7 +2,8 @@
 // Jet = double, and a tracking sanity check.
 #include <gtest/gtest.h>
 
-#include "controllers/controller_family.hpp"
+#include "objectives/jet_scalar.hpp"
+#include "closed_loop/controller_family.hpp"
 #include "controllers/fsmc.hpp"
 
 namespace auvtune {
@@ -18,7 +19,7 @@ TEST(Fsmc, GainsStayInTheUniversesAndStartAtTheMedPeak) {
   Scenario s;
   s.horizon_s = 5.0;
   Trace trace;
-  const Indices<double> r = simulate(ControllerFamily::kFsmc, s, some_theta(), &trace);
+  const Indices<double> r = simulate(parse_family("fsmc"), s, some_theta(), &trace);
   ASSERT_FALSE(r.nonfinite);
   for (const TraceRow& row : trace)
     for (int c = 0; c < 3; ++c) {
@@ -35,7 +36,7 @@ TEST(Fsmc, GainsAreHeldOverTheStepInContinuousMode) {
   // The law at the four RK4 stages uses the gains set at t_n: a manual step reproduces them.
   Scenario s;
   const Eigen::VectorXd theta = some_theta();
-  Fsmc<double> a(s, theta.data());
+  Fsmc<double> a(s.controller_settings(), theta.data());
   ClosedLoop<double, Fsmc> loop(s, theta.data());
   auto x = loop.initial_state();
   auto p = loop.point(0.0, x);
@@ -51,10 +52,10 @@ TEST(Fsmc, GainsAreHeldOverTheStepInContinuousMode) {
 TEST(Fsmc, SampledCentroidIsCloseToExact) {
   Scenario s;
   s.horizon_s = 5.0;
-  const double exact = simulate(ControllerFamily::kFsmc, s, some_theta()).channel[0].iae;
+  const double exact = simulate(parse_family("fsmc"), s, some_theta()).channel[0].iae;
   s.fuzzy.centroid = CentroidKind::kSampled;
   s.fuzzy.centroid_samples = 2001;
-  const double sampled = simulate(ControllerFamily::kFsmc, s, some_theta()).channel[0].iae;
+  const double sampled = simulate(parse_family("fsmc"), s, some_theta()).channel[0].iae;
   EXPECT_NEAR(sampled, exact, 0.02 * exact);
 }
 
@@ -66,13 +67,13 @@ TEST(Fsmc, JetRolloutMatchesDouble) {
   J tj[18];
   for (int i = 0; i < 18; ++i) tj[i] = J(theta[i], i);
   const double jet_value = rollout<J, Fsmc>(s, tj).objective.a;
-  EXPECT_EQ(jet_value, simulate(ControllerFamily::kFsmc, s, theta).objective);
+  EXPECT_EQ(jet_value, simulate(parse_family("fsmc"), s, theta).objective);
 }
 
 TEST(Fsmc, TracksTheNominalReference) {
   const Scenario s;
   Trace trace;
-  const Indices<double> r = simulate(ControllerFamily::kFsmc, s, some_theta(), &trace);
+  const Indices<double> r = simulate(parse_family("fsmc"), s, some_theta(), &trace);
   ASSERT_FALSE(r.nonfinite);
   EXPECT_LT(std::abs(trace.back().pose[1] - trace.back().pose_ref[1]), 0.05);
   EXPECT_LT(r.objective, 10.0);
@@ -80,7 +81,7 @@ TEST(Fsmc, TracksTheNominalReference) {
 
 TEST(Fsmc, ParameterSpecHas18PeaksBoundedByTheUniverses) {
   const Scenario s;
-  const ParameterSpec spec = parameter_spec(ControllerFamily::kFsmc, s);
+  const ParameterSpec spec = parameter_spec(parse_family("fsmc"), s);
   ASSERT_EQ(spec.dimension(), 18);
   EXPECT_EQ(spec.names[0], "lambda_x_L");
   EXPECT_EQ(spec.names[17], "k_psi_H");

@@ -4,9 +4,10 @@
 // operators, its integral Centroid at a high resolution. Plus: the sampled reference mode
 // against a straightforward re-implementation, convergence of the sampled mode to the exact
 // centroid, convexity, closed-form single-term cases, monotonicity and an autodiff check.
+#include "objectives/jet_scalar.hpp"
 #include "controllers/fuzzy_scheduler.hpp"
 
-#include <ceres/jet.h>
+
 #include <fl/Headers.h>
 #include <gtest/gtest.h>
 

@@ -3,9 +3,10 @@
 
 #include <cmath>
 
+#include "objectives/jet_scalar.hpp"
 #include "plant/auv_model.hpp"
 #include "plant/rk4.hpp"
-#include "plant/rollout.hpp"
+#include "closed_loop/rollout.hpp"
 #include "controllers/smc.hpp"
 
 namespace auvtune {

@@ -15,8 +15,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "bench/app/atomic_file.hpp"
-#include "bench/app/report_csv.hpp"
+#include "support/atomic_file.hpp"
+#include "support/csv.hpp"
 
 namespace {
 

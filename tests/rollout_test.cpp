@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "controllers/controller_family.hpp"
-#include "plant/scenario_file.hpp"
+#include "closed_loop/controller_family.hpp"
+#include "closed_loop/scenario_file.hpp"
 
 namespace auvtune {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 TEST(Smc, DrivesTheNominalErrorsIntoASmallBand) {
   const Scenario s;  // the paper's nominal scenario
   Trace trace;
-  const Indices<double> r = simulate(ControllerFamily::kSmc, s, named_parameters(ControllerFamily::kSmc, "paper-smc"), &trace);
+  const Indices<double> r = simulate(parse_family("smc"), s, named_parameters(parse_family("smc"), "paper-smc"), &trace);
   ASSERT_FALSE(r.nonfinite);
   ASSERT_EQ(trace.size(), static_cast<size_t>(s.steps() + 1));
   // Over the last 10 s every |e| stays within a few cm / mrad (the chattering band).
@@ -30,7 +30,7 @@ TEST(Smc, DrivesTheNominalErrorsIntoASmallBand) {
 TEST(Smc, PrintedIntegralSurfaceDoesNotConvergeInY) {
   Scenario s = load_scenario("", {"surface=integral"});
   Trace trace;
-  const Indices<double> r = simulate(ControllerFamily::kSmc, s, named_parameters(ControllerFamily::kSmc, "paper-smc"), &trace);
+  const Indices<double> r = simulate(parse_family("smc"), s, named_parameters(parse_family("smc"), "paper-smc"), &trace);
   ASSERT_FALSE(r.nonfinite);
   // On ë + Λe = 0 the y error oscillates undamped with its initial 8 m amplitude
   // (SPEC §4): over the last 10 s it still swings by metres.
@@ -45,9 +45,9 @@ TEST(Rollout, IsDeterministic) {
   Scenario s;
   s.horizon_s = 5.0;
   s.disturbance.level = 60.0;
-  const Eigen::VectorXd theta = named_parameters(ControllerFamily::kSta, "paper-sta-pso");
-  const Indices<double> a = simulate(ControllerFamily::kSta, s, theta);
-  const Indices<double> b = simulate(ControllerFamily::kSta, s, theta);
+  const Eigen::VectorXd theta = named_parameters(parse_family("sta"), "paper-sta-pso");
+  const Indices<double> a = simulate(parse_family("sta"), s, theta);
+  const Indices<double> b = simulate(parse_family("sta"), s, theta);
   EXPECT_EQ(a.objective, b.objective);
   EXPECT_EQ(a.control_effort, b.control_effort);
   EXPECT_EQ(a.chattering, b.chattering);
@@ -56,17 +56,17 @@ TEST(Rollout, IsDeterministic) {
 TEST(Rollout, DisturbanceSeedChangesTheRunAndLevelZeroIsNominal) {
   Scenario s;
   s.horizon_s = 5.0;
-  const Eigen::VectorXd theta = named_parameters(ControllerFamily::kSmc, "paper-smc");
-  const double nominal = simulate(ControllerFamily::kSmc, s, theta).objective;
+  const Eigen::VectorXd theta = named_parameters(parse_family("smc"), "paper-smc");
+  const double nominal = simulate(parse_family("smc"), s, theta).objective;
   s.disturbance.level = 60.0;
   s.disturbance.seed = 1;
-  const double d1 = simulate(ControllerFamily::kSmc, s, theta).objective;
+  const double d1 = simulate(parse_family("smc"), s, theta).objective;
   s.disturbance.seed = 2;
-  const double d2 = simulate(ControllerFamily::kSmc, s, theta).objective;
+  const double d2 = simulate(parse_family("smc"), s, theta).objective;
   EXPECT_NE(d1, d2);
   EXPECT_NE(d1, nominal);
   s.disturbance.level = 0.0;
-  EXPECT_EQ(simulate(ControllerFamily::kSmc, s, theta).objective, nominal);
+  EXPECT_EQ(simulate(parse_family("smc"), s, theta).objective, nominal);
 }
 
 TEST(Rollout, NonFiniteStateGivesAFinitePenalty) {
@@ -75,7 +75,7 @@ TEST(Rollout, NonFiniteStateGivesAFinitePenalty) {
   Eigen::VectorXd theta(6);
   theta << 3, 3, 2, 5, 40, 3;
   theta[0] = 1e200;  // λ so large that the control blows up to inf
-  const Indices<double> r = simulate(ControllerFamily::kSmc, s, theta);
+  const Indices<double> r = simulate(parse_family("smc"), s, theta);
   EXPECT_TRUE(r.nonfinite);
   EXPECT_TRUE(std::isfinite(r.objective));
   EXPECT_EQ(r.objective, kNonFinitePenalty);
@@ -84,10 +84,10 @@ TEST(Rollout, NonFiniteStateGivesAFinitePenalty) {
 
 TEST(Rollout, SampledModeDiffersFromContinuousButConverges) {
   Scenario s = load_scenario("", {"mode=sampled", "horizon=10"});
-  const Eigen::VectorXd theta = named_parameters(ControllerFamily::kSmc, "paper-smc");
-  const Indices<double> sampled = simulate(ControllerFamily::kSmc, s, theta);
+  const Eigen::VectorXd theta = named_parameters(parse_family("smc"), "paper-smc");
+  const Indices<double> sampled = simulate(parse_family("smc"), s, theta);
   s.mode = ControllerMode::kContinuous;
-  const Indices<double> continuous = simulate(ControllerFamily::kSmc, s, theta);
+  const Indices<double> continuous = simulate(parse_family("smc"), s, theta);
   EXPECT_NE(sampled.objective, continuous.objective);
   EXPECT_NEAR(sampled.channel[0].iae, continuous.channel[0].iae, 0.1 * continuous.channel[0].iae);
 }
@@ -96,7 +96,7 @@ TEST(Rollout, IndicesFollowTheirDefinitionsOnTheTrace) {
   Scenario s;
   s.horizon_s = 3.0;
   Trace trace;
-  const Indices<double> r = simulate(ControllerFamily::kSmc, s, named_parameters(ControllerFamily::kSmc, "paper-smc"), &trace);
+  const Indices<double> r = simulate(parse_family("smc"), s, named_parameters(parse_family("smc"), "paper-smc"), &trace);
   // Recompute ITAE_y and RMSE_x from the trace, independently (SPEC §3).
   double itae_y = 0, sum_sq_x = 0;
   const double h = s.step_s;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tuners/analytic_objectives.hpp"
+#include "tuners/pso.hpp"
 #include "tuners/tuner_registry.hpp"
 
 namespace auvtune::tuners {
@@ -250,19 +251,49 @@ TEST(tuners_registry, ListsEveryRequiredTunerWithADescription) {
 
 TEST(tuners_registry, PassesPerTunerOptionsThrough) {
   const AnalyticObjective objective = Make(TestFunction::kSphere);
-  TunerOptions options;
-  options.pso.swarm_size = 10;
-  options.pso.iterations = 3;
+  OptionMap options = parse_option_list({"swarm_size=10", "iterations=3"});
   const Summary s = run_tuner("pso", objective, RunWith(1000), options);
   EXPECT_EQ(s.evaluations_used, 30);
   EXPECT_EQ(s.termination_reason, TerminationReason::kIterationLimit);
-  options.pso.inertia = 1.7;
+  options["inertia"] = "1.7";
   try {
     run_tuner("pso", objective, RunWith(1000), options);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("inertia must be in [0, 1], got 1.7"));
   }
+}
+
+TEST(tuners_registry, UnknownOptionKeyIsAnErrorNamingIt) {
+  const AnalyticObjective objective = Make(TestFunction::kSphere);
+  for (const std::string& name : tuner_names()) {
+    try {
+      check_tuner_options(name, {{"no_such_option", "1"}});
+      FAIL() << name << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("unknown option 'no_such_option'")) << name;
+      EXPECT_THAT(e.what(), HasSubstr("tuner " + name)) << name;
+    }
+  }
+  try {
+    run_tuner("random_search", objective, RunWith(100), {{"batch_size", "ten"}});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("batch_size must be an integer, got 'ten'"));
+  }
+  EXPECT_THROW(parse_option_list({"swarm_size=10", "swarm_size=20"}), std::invalid_argument);
+  EXPECT_THROW(parse_option_list({"swarm_size"}), std::invalid_argument);
+}
+
+TEST(tuners_registry, OptionsChangeTheRunAsTheTypedOptionsDo) {
+  const AnalyticObjective objective = Make(TestFunction::kSphere);
+  PsoOptions typed;
+  typed.swarm_size = 7;
+  typed.inertia = 0.5;
+  const Summary a = run_pso(objective, RunWith(70), typed);
+  const Summary b = run_tuner("pso", objective, RunWith(70), {{"swarm_size", "7"}, {"inertia", "0.5"}});
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t i = 0; i < a.trace.size(); ++i) EXPECT_EQ(a.trace[i].value, b.trace[i].value) << i;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "tuners/ceres_tuner.hpp"
+#include "tuners/tuner_entry.hpp"
 
 #include <ceres/ceres.h>
 
@@ -360,6 +361,51 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
   const double initial_cost = budget.trace().empty() ? 0.0 : budget.trace().front().value;
   return detail::finish_summary(budget, run, tuner, to_reason(termination, budget), message,
                                 initial_cost, std::move(iteration_best));
+}
+
+}  // namespace auvtune::tuners
+
+namespace auvtune::tuners {
+namespace {
+CeresOptions ceres_options(const std::string& name, CeresMethod method, bool numeric, const OptionMap& map) {
+  CeresOptions o;
+  o.method = method;
+  o.numeric_derivatives = numeric;
+  OptionReader r(name, map);
+  r.read("max_iterations", &o.max_iterations);
+  r.read("function_tolerance", &o.function_tolerance);
+  r.read("gradient_tolerance", &o.gradient_tolerance);
+  r.read("parameter_tolerance", &o.parameter_tolerance);
+  r.read("numeric_relative_step", &o.numeric_relative_step);
+  r.read("objective_lower_bound", &o.objective_lower_bound);
+  r.finish();
+  detail::require_valid(o, "ceres options");
+  return o;
+}
+
+TunerEntry ceres_entry(const std::string& name, const std::string& description, CeresMethod method, bool numeric) {
+  return {{name, description + " (--opt max_iterations, *_tolerance, numeric_relative_step)", !numeric, false},
+          [=](const OptionMap& m) { ceres_options(name, method, numeric, m); },
+          [=](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
+            return run_ceres(f, run, ceres_options(name, method, numeric, m));
+          }};
+}
+}  // namespace
+
+std::vector<TunerEntry> ceres_tuner_entries() {
+  return {ceres_entry("ceres:trust_region",
+                      "Ceres trust region (Levenberg-Marquardt) on r = sqrt(2 O), box bounds, analytic gradient; "
+                      "needs a gradient",
+                      CeresMethod::kTrustRegion, false),
+          ceres_entry("ceres:trust_region_numeric",
+                      "Ceres trust region on r = sqrt(2 O), gradient by bound-aware central differences",
+                      CeresMethod::kTrustRegion, true),
+          ceres_entry("ceres:lbfgs",
+                      "Ceres LBFGS line search, bounds by theta = lo + (hi-lo)(1+sin phi)/2, analytic gradient; "
+                      "needs a gradient",
+                      CeresMethod::kLbfgs, false),
+          ceres_entry("ceres:lbfgs_numeric", "Ceres LBFGS line search in phi (sine map), gradient by central differences",
+                      CeresMethod::kLbfgs, true)};
 }
 
 }  // namespace auvtune::tuners

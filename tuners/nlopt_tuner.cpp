@@ -1,4 +1,5 @@
 #include "tuners/nlopt_tuner.hpp"
+#include "tuners/tuner_entry.hpp"
 
 #include <cmath>
 #include <exception>
@@ -243,6 +244,44 @@ Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
 
   const double initial_cost = budget.trace().empty() ? 0.0 : budget.trace().front().value;
   return detail::finish_summary(budget, run, tuner, reason, message, initial_cost, {});
+}
+
+}  // namespace auvtune::tuners
+
+namespace auvtune::tuners {
+namespace {
+NloptOptions nlopt_options(const std::string& algorithm, const OptionMap& map) {
+  NloptOptions o;
+  o.algorithm = algorithm;
+  OptionReader r("nlopt:" + algorithm, map);
+  r.read("local_algorithm", &o.local_algorithm);
+  r.read("xtol_rel", &o.xtol_rel);
+  r.read("ftol_rel", &o.ftol_rel);
+  r.read("ftol_abs", &o.ftol_abs);
+  r.read("local_xtol_rel", &o.local_xtol_rel);
+  r.read("local_ftol_rel", &o.local_ftol_rel);
+  r.read("population", &o.population);
+  r.read("initial_step_fraction", &o.initial_step_fraction);
+  r.finish();
+  detail::require_valid(o, "nlopt options");
+  return o;
+}
+}  // namespace
+
+std::vector<TunerEntry> nlopt_tuner_entries() {
+  std::vector<TunerEntry> out;
+  for (const NloptAlgorithmInfo& a : nlopt_algorithms()) {
+    const std::string name = a.name;
+    out.push_back({{"nlopt:" + name,
+                    "NLopt " + a.description +
+                        " (--opt xtol_rel, ftol_rel, ftol_abs, population, initial_step_fraction, local_*)",
+                    a.uses_gradient, a.global && name != "GN_DIRECT_L"},
+                   [name](const OptionMap& m) { nlopt_options(name, m); },
+                   [name](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
+                     return run_nlopt(f, run, nlopt_options(name, m));
+                   }});
+  }
+  return out;
 }
 
 }  // namespace auvtune::tuners

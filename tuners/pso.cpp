@@ -1,4 +1,5 @@
 #include "tuners/pso.hpp"
+#include "tuners/tuner_entry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +117,36 @@ Summary run_pso(const Objective& objective, const TunerRunOptions& run, const Ps
                               std::to_string(swarm);
   return detail::finish_summary(budget, run, "pso", reason, message, initial_cost,
                                 std::move(iteration_best));
+}
+
+}  // namespace auvtune::tuners
+
+namespace auvtune::tuners {
+namespace {
+PsoOptions pso_options(const OptionMap& map) {
+  PsoOptions o;
+  OptionReader r("pso", map);
+  r.read("swarm_size", &o.swarm_size);
+  r.read("iterations", &o.iterations);
+  r.read("inertia", &o.inertia);
+  r.read("cognitive", &o.cognitive);
+  r.read("social", &o.social);
+  r.read("velocity_clamp_fraction", &o.velocity_clamp_fraction);
+  r.finish();
+  detail::require_valid(o, "pso options");
+  return o;
+}
+}  // namespace
+
+std::vector<TunerEntry> pso_tuner_entries() {
+  return {{{"pso",
+            "particle swarm as in the paper: swarm 50, 100 iterations, w=0.72, c1=c2=1.5 (--opt swarm_size, "
+            "iterations, inertia, cognitive, social, velocity_clamp_fraction)",
+            false, true},
+           [](const OptionMap& m) { pso_options(m); },
+           [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
+             return run_pso(f, run, pso_options(m));
+           }}};
 }
 
 }  // namespace auvtune::tuners

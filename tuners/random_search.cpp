@@ -1,4 +1,5 @@
 #include "tuners/random_search.hpp"
+#include "tuners/tuner_entry.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -45,6 +46,29 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
                               std::to_string(options.batch_size);
   return detail::finish_summary(budget, run, "random_search", TerminationReason::kBudgetExhausted,
                                 message, initial_cost, std::move(iteration_best));
+}
+
+}  // namespace auvtune::tuners
+
+namespace auvtune::tuners {
+namespace {
+RandomSearchOptions random_search_options(const OptionMap& map) {
+  RandomSearchOptions o;
+  OptionReader r("random_search", map);
+  r.read("batch_size", &o.batch_size);
+  r.finish();
+  detail::require_valid(o, "random search options");
+  return o;
+}
+}  // namespace
+
+std::vector<TunerEntry> random_search_tuner_entries() {
+  return {{{"random_search", "uniform random points in the box, in parallel batches of 50 (--opt batch_size)",
+            false, true},
+           [](const OptionMap& m) { random_search_options(m); },
+           [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
+             return run_random_search(f, run, random_search_options(m));
+           }}};
 }
 
 }  // namespace auvtune::tuners

@@ -9,14 +9,6 @@
 
 namespace auvtune::tuners {
 
-std::string format_double(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
-}
-
 void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace) {
   const Eigen::Index n = trace.empty() ? 0 : trace.front().theta.size();
   out << "eval,wall_time_s,value,best_so_far";

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "support/format.hpp"
+
 namespace auvtune::tuners {
 
 struct TraceRow {
@@ -34,7 +36,7 @@ void write_best_theta_csv(std::ostream& out, const Eigen::VectorXd& theta,
 void write_best_theta_csv(const std::string& path, const Eigen::VectorXd& theta,
                           const std::vector<std::string>& names = {});
 
-// Shortest round-trip decimal form of x ("inf", "-inf", "nan" for non-finite values).
-std::string format_double(double x);
+// The project's number formatter (support/format.hpp), also under this namespace.
+using auvtune::format_double;
 
 }  // namespace auvtune::tuners

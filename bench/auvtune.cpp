@@ -1,4 +1,0 @@
-// auvtune: simulate · tune · compare · reproduce (see README.md).
-#include "bench/app/cli.hpp"
-
-int main(int argc, char** argv) { return auvtune::run_cli(argc, argv); }

@@ -1,0 +1,175 @@
+// auvtune compare: the tuner tournament (issue 6) — every (controller, tuner, seed) run on
+// the same objective, bounds and budget, then tables, curves, ECDFs, rankings with rank
+// tests, IOHprofiler logs, a slice plot and compare.md, all built from the run files on
+// disk. Layout: compare_plan.hpp; scheduling (processes / MPI ranks): compare_runner.hpp;
+// report: compare_report.hpp.
+#include <chrono>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "cli/cli.hpp"
+#include "experiments/compare_plan.hpp"
+#include "reports/compare_report.hpp"
+#include "experiments/compare_runner.hpp"
+#include "closed_loop/scenario_file.hpp"
+#include "tuners/tuner_registry.hpp"
+
+namespace auvtune {
+namespace {
+
+// The reference tournament's tuners: the paper's PSO, a random-search baseline, NLopt's
+// stochastic global CRS2 and deterministic DIRECT-L, three derivative-free local methods
+// from the box centre, and Ceres' trust region on a central-difference gradient. The
+// autodiff (Jet) tuners are left out by default: a gradient rollout with Jet<double, 18>
+// costs ~20 rollouts, and sign() has a zero derivative almost everywhere (SPEC §4); `all`
+// or --tuners adds them.
+const std::vector<std::string> kDefaultTuners = {
+    "pso",           "random_search", "nlopt:GN_CRS2_LM",     "nlopt:GN_DIRECT_L",         "nlopt:LN_BOBYQA",
+    "nlopt:LN_SBPLX", "nlopt:LN_NELDERMEAD", "ceres:trust_region_numeric"};
+const std::vector<std::string> kQuickTuners = {"pso", "random_search", "nlopt:GN_CRS2_LM", "nlopt:GN_DIRECT_L",
+                                               "nlopt:LN_BOBYQA", "ceres:trust_region_numeric"};
+
+struct CompareOptions {
+  std::string controllers = "all";
+  std::string tuners;  // empty: the default list (or the quick list)
+  int seeds = -1;      // -1: 10 (quick: 3)
+  int budget = -1;     // -1: 5000 (quick: 300)
+  int threads = 0;     // 0: hardware concurrency
+  double horizon_s = 0;  // 0: the scenario's (quick: 5 s)
+  std::string out_dir = "compare";
+  bool quick = false, resume = false, quiet = false, report_only = false, no_plots = false;
+  std::string worker_run, fail_run, crash_run;
+  ScenarioOptions scenario;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+CompareConfig make_config(const CompareOptions& o) {
+  CompareConfig c;
+  if (o.controllers == "all") c.controllers = controller_families();
+  else
+    for (const std::string& name : split_list(o.controllers)) c.controllers.push_back(parse_family(name));
+  if (c.controllers.empty()) throw std::invalid_argument("--controllers: empty list");
+  if (o.tuners == "all") c.tuners = tuners::tuner_names();
+  else if (o.tuners.empty()) c.tuners = o.quick ? kQuickTuners : kDefaultTuners;
+  else c.tuners = split_list(o.tuners);
+  for (const std::string& t : c.tuners) tuners::tuner_info(t);  // unknown: invalid_argument
+  c.seeds = o.seeds >= 0 ? o.seeds : (o.quick ? 3 : 10);
+  c.budget = o.budget >= 0 ? o.budget : (o.quick ? 300 : 5000);
+  if (c.seeds < 1) throw std::invalid_argument("--seeds must be >= 1, got " + std::to_string(c.seeds));
+  if (c.budget < 1) throw std::invalid_argument("--budget must be >= 1, got " + std::to_string(c.budget));
+  c.overrides = o.scenario.overrides;
+  const double horizon = o.horizon_s > 0 ? o.horizon_s : (o.quick ? 5.0 : 0.0);
+  if (o.horizon_s < 0) throw std::invalid_argument("--horizon must be > 0");
+  if (horizon > 0) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "simulation.horizon=" << horizon;
+    c.overrides.push_back(os.str());
+  }
+  c.scenario_file = o.scenario.scenario_file;
+  c.scenario = load_scenario(o.scenario.scenario_file, c.overrides);
+  c.out_dir = o.out_dir;
+  c.fail_run = o.fail_run;
+  c.crash_run = o.crash_run;
+  return c;
+}
+
+void run_compare(const CompareOptions& o) {
+  const CompareConfig config = make_config(o);
+  if (!o.worker_run.empty()) {  // a worker process: one run, then exit
+    execute_run(config, parse_run_id(o.worker_run));
+    return;
+  }
+  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const MpiSession mpi;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+
+  const std::vector<RunSpec> plan = plan_runs(config);
+  std::vector<RunSpec> pending;
+  int on_disk = 0;
+  for (const RunSpec& r : plan) {
+    if (run_state(config, r) == RunState::kPending) pending.push_back(r);
+    else ++on_disk;
+  }
+  if (on_disk > 0 && !o.resume && !o.report_only)
+    throw std::invalid_argument("--out " + config.out_dir.string() + " already holds " + std::to_string(on_disk) +
+                                " finished runs of this tournament: add --resume to continue it (finished runs are "
+                                "skipped), or use another --out");
+  std::string execution;
+  int executed = 0;
+  const bool quiet_rank = o.quiet || mpi.rank() != 0;
+  if (mpi.rank() == 0 && !o.quiet)
+    std::cerr << "compare: " << plan.size() << " runs planned, " << on_disk << " on disk, " << pending.size()
+              << " to run" << (o.report_only ? " (--report-only: none are run)" : "") << "\n";
+  if (mpi.size() > 1 || mpi_launched()) {
+    execution = std::to_string(mpi.size()) + " MPI rank(s), static round-robin over the pending runs";
+    mpi.barrier();  // every rank has computed `pending` before anyone writes
+    if (!o.report_only) executed = run_on_ranks(config, pending, mpi, quiet_rank);
+    mpi.barrier();
+  } else {
+    execution = std::to_string(threads) + " worker process(es), one run each";
+    if (!o.report_only) executed = run_in_processes(config, pending, threads, o.quiet);
+  }
+  if (mpi.rank() != 0) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.report_only) append_session(config, started, elapsed, static_cast<int>(pending.size()), execution);
+  (void)executed;
+  ReportSetup setup;
+  setup.execution = execution;
+  setup.threads = threads;
+  setup.plots = !o.no_plots;
+  setup.quiet = o.quiet;
+  const int loaded = build_report(config, setup);
+  if (!o.quiet)
+    std::cerr << "compare: " << loaded << "/" << plan.size() << " runs in the report; wrote "
+              << (config.out_dir / "compare.md").string() << "\n";
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+  auto opt = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand("compare", "tuner tournament: every controller x tuner x seed, tables and plots");
+  cmd->add_option("--controllers", opt->controllers, "comma-separated families (" + controller_family_names() + ") or all")->capture_default_str();
+  cmd->add_option("--tuners", opt->tuners,
+                  "comma-separated tuner names, or 'all' (default: pso, random_search, nlopt:GN_CRS2_LM, "
+                  "nlopt:GN_DIRECT_L, nlopt:LN_BOBYQA, nlopt:LN_SBPLX, nlopt:LN_NELDERMEAD, "
+                  "ceres:trust_region_numeric)");
+  cmd->add_option("--seeds", opt->seeds, "seeds 1..N for stochastic tuners (default 10; --quick 3)");
+  cmd->add_option("--budget", opt->budget, "objective evaluations per run (default 5000; --quick 300)");
+  cmd->add_option("--threads", opt->threads,
+                  "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
+  cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5)");
+  cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
+  cmd->add_flag("--quick", opt->quick, "small tournament: 3 seeds, budget 300, horizon 5 s, 6 tuners");
+  cmd->add_flag("--resume", opt->resume, "continue the tournament in --out: skip runs already on disk");
+  cmd->add_flag("--report-only", opt->report_only, "run nothing; rebuild tables, plots and compare.md from disk");
+  cmd->add_flag("--no-plots", opt->no_plots, "skip the PNGs");
+  cmd->add_flag("--quiet", opt->quiet, "no progress lines");
+  cmd->add_option("--worker-run", opt->worker_run)->group("");  // internal: one run in a worker process
+  cmd->add_option("--fail-run", opt->fail_run)->group("");      // test hook: this run throws
+  cmd->add_option("--crash-run", opt->crash_run)->group("");    // test hook: this run aborts
+  add_scenario_options(cmd, &opt->scenario);
+  cmd->callback([opt] { run_compare(*opt); });
+}
+
+}  // namespace auvtune

@@ -1,0 +1,52 @@
+// auvtune reproduce: the paper's experiment end to end (issue 4; reproduce_run.hpp).
+#include <memory>
+
+#include "cli/cli.hpp"
+#include "experiments/reproduce_run.hpp"
+#include "reports/report_reproduction.hpp"
+#include "support/csv.hpp"
+
+namespace auvtune {
+
+void add_reproduce_command(CLI::App& app) {
+  auto opt = std::make_shared<ReproduceOptions>();
+  auto out = std::make_shared<std::string>(opt->out_dir.string());
+  auto scenario = std::make_shared<ScenarioOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce",
+      "the paper's experiment end to end: Table 3 sets, PSO re-tunings, Table 4, figures, report (DIR/reproduction.md)");
+  cmd->add_flag("--quick", opt->quick, "PSO budget 500 (10 iterations of 50) instead of 5000; the report says so");
+  cmd->add_option("--out", *out, "output directory")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "threads (results do not depend on it)")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "PSO seed")->capture_default_str();
+  cmd->add_flag("--quiet", opt->quiet, "no progress output");
+  cmd->add_flag("--fresh", opt->fresh, "rerun PSO tunings even if DIR holds finished runs with the same settings");
+  cmd->add_flag("--report-only", opt->report_only, "only rebuild the figures and reproduction.md from DIR");
+  // For tests and quick looks (shown in --help, but not part of the paper's setup).
+  cmd->add_option("--budget", opt->budget, "PSO evaluations per tuning (default 5000, --quick 500)");
+  cmd->add_option("--horizon", opt->horizon_s, "override the horizon T (s) of every run");
+  cmd->add_option("--seeds", opt->robustness_seeds, "disturbance seeds per (controller, level)")->capture_default_str();
+  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step for the time plots")->capture_default_str();
+  add_scenario_options(cmd, scenario.get());
+  cmd->callback([opt, out, scenario, cmd] {
+    ReproduceOptions o = *opt;
+    o.out_dir = *out;
+    o.scenario_file = scenario->scenario_file;
+    o.overrides = scenario->overrides;
+    std::string line = "auvtune reproduce";
+    if (o.quick) line += " --quick";
+    line += " --out " + o.out_dir.string() + " --threads " + std::to_string(o.threads) + " --seed " +
+            std::to_string(o.seed);
+    if (cmd->count("--budget")) line += " --budget " + std::to_string(o.budget);
+    if (cmd->count("--horizon")) line += " --horizon " + num(o.horizon_s);
+    if (cmd->count("--seeds")) line += " --seeds " + std::to_string(o.robustness_seeds);
+    if (cmd->count("--trace-every")) line += " --trace-every " + std::to_string(o.trace_every);
+    if (!o.scenario_file.empty()) line += " --scenario " + o.scenario_file;
+    for (const auto& s : o.overrides) line += " --set " + s;
+    o.command_line = line;
+    o.build_report = build_reproduction_report;
+    run_reproduction(o);
+  });
+}
+
+}  // namespace auvtune

@@ -1,0 +1,107 @@
+// auvtune simulate: one closed-loop rollout, its indices (JSON or a table beside the
+// paper's Table 4) and optionally its trace.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "support/atomic_file.hpp"
+#include "cli/cli.hpp"
+#include "experiments/indices_io.hpp"
+#include "paper/paper_data.hpp"
+#include "experiments/parameters_io.hpp"
+#include "objectives/auv_objective.hpp"
+#include "closed_loop/scenario_file.hpp"
+
+namespace auvtune {
+namespace {
+
+struct SimulateOptions {
+  std::string controller = "smc";
+  std::string params;
+  ScenarioOptions scenario;
+  std::string trace_path;
+  int trace_every = 1;
+  bool json = false;
+  bool gradient = false;
+  double gradient_boundary_layer = 0.0;
+};
+
+void print_table(const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
+                 const Scenario& s) {
+  const std::string column = table4_column(p.set_name);
+  std::printf("controller %s, parameters %s, scenario %s (h = %g s, T = %g s, %s)\n", controller.c_str(),
+              p.set_name.empty() ? "(given)" : p.set_name.c_str(), s.name.c_str(), s.step_s, s.horizon_s,
+              s.mode == ControllerMode::kSampled ? "sampled" : "continuous");
+  const bool with_paper = !column.empty();
+  if (with_paper)
+    std::printf("%-5s %-4s %12s %12s %9s\n", "chan", "idx", "ours", "paper", "dev");
+  else
+    std::printf("%-5s %-4s %12s\n", "chan", "idx", "ours");
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 5; ++i) {
+      const double ours = index_value(r.channel[c], i);
+      std::printf("%-5s %-4s %12.4f", channel_name(c), kIndexNames[i], ours);
+      if (with_paper) {
+        const auto theirs = paper_table4(column, kIndexNames[i], c);
+        if (theirs) std::printf(" %12.4f %+8.1f%%", *theirs, 100.0 * (ours - *theirs) / *theirs);
+      }
+      std::printf("\n");
+    }
+  std::printf("objective (ITAE x+y+psi) %.6f", r.objective);
+  if (with_paper) {
+    double sum = 0;
+    for (int c = 0; c < 3; ++c) sum += paper_table4(column, "ITAE", c).value_or(0.0);
+    std::printf("   paper %.4f", sum);
+  }
+  std::printf("\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
+              r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "run one closed-loop rollout and print its indices");
+  cmd->add_option("--controller", opt->controller, "controller family: " + controller_family_names())->capture_default_str();
+  cmd->add_option("--params", opt->params,
+                  "a named set (paper-smc, paper-smc-pso, paper-sta-pso; centre = the middle of the box), v1,v2,... or a JSON file")
+      ->required();
+  add_scenario_options(cmd, &opt->scenario);
+  cmd->add_option("--trace", opt->trace_path, "write the trace (CSV) to this file");
+  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step")->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", opt->json, "print one JSON object");
+  cmd->add_flag("--gradient", opt->gradient,
+                "also print dO/dtheta by autodiff (ceres::Jet) through the rollout");
+  cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
+                  "phi of the smoothed law the gradient is taken of (0 = the exact law)")
+      ->capture_default_str();
+  cmd->callback([opt] {
+    const ControllerFamily family = parse_family(opt->controller);
+    const Scenario scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
+    const ParsedParameters p = parse_parameters(family, scenario, opt->params);
+    Trace trace;
+    const Indices<double> r =
+        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, opt->trace_every);
+    if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
+    if (opt->json) {
+      nlohmann::json j;
+      j["controller"] = family_name(family);
+      j["params"] = std::vector<double>(p.theta.data(), p.theta.data() + p.theta.size());
+      j.update(indices_to_json(r));
+      if (opt->gradient) {
+        Scenario smoothed = scenario;
+        smoothed.boundary_layer = opt->gradient_boundary_layer;
+        Eigen::VectorXd g;
+        const double value = objective_gradient(family, smoothed, p.theta, &g);
+        j["gradient"] = std::vector<double>(g.data(), g.data() + g.size());
+        j["gradient_boundary_layer"] = opt->gradient_boundary_layer;
+        j["gradient_objective"] = value;  // O of the (possibly smoothed) law the gradient belongs to
+      }
+      std::cout << j.dump() << std::endl;
+    } else {
+      print_table(family_name(family), p, r, scenario);
+    }
+  });
+}
+
+}  // namespace auvtune

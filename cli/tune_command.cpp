@@ -1,0 +1,87 @@
+// auvtune tune: one tuner on one controller family's objective (SPEC §6).
+#include <iostream>
+#include <memory>
+
+#include "cli/cli.hpp"
+#include "support/format.hpp"
+#include "experiments/progress_line.hpp"
+#include "experiments/tuning_run.hpp"
+#include "closed_loop/scenario_file.hpp"
+#include "tuners/tuner_registry.hpp"
+
+namespace auvtune {
+namespace {
+
+struct TuneOptions {
+  std::string controller = "smc";
+  std::string tuner = "pso";
+  int budget = 5000;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  std::string out_dir;
+  bool json = false;
+  bool quiet = false;
+  bool list = false;
+  double gradient_boundary_layer = 0.0;
+  std::vector<std::string> bounds;
+  std::vector<std::string> tuner_options;
+  ScenarioOptions scenario;
+};
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto opt = std::make_shared<TuneOptions>();
+  CLI::App* cmd = app.add_subcommand("tune", "tune a controller's parameters with one tuner");
+  cmd->add_option("--controller", opt->controller, "controller family: " + controller_family_names())->capture_default_str();
+  cmd->add_option("--tuner", opt->tuner, "tuner name (--list-tuners shows them)")->capture_default_str();
+  cmd->add_option("--budget", opt->budget, "objective evaluations (rollouts)")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "threads for population evaluation")->capture_default_str();
+  cmd->add_option("--out", opt->out_dir, "write summary.json and trace.csv into this directory");
+  cmd->add_option("--opt", opt->tuner_options,
+                  "a setting of the tuner: key=value (repeatable; an unknown key is an error naming the known ones)");
+  cmd->add_option("--bound", opt->bounds, "override a parameter's bounds: name=lo:hi (repeatable)");
+  cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
+                  "phi of the smoothed law used for gradients only (0 = exact law)")
+      ->capture_default_str();
+  cmd->add_flag("--json", opt->json, "print the summary as JSON");
+  cmd->add_flag("--quiet", opt->quiet, "no progress line");
+  cmd->add_flag("--list-tuners", opt->list, "list the tuners and exit");
+  add_scenario_options(cmd, &opt->scenario);
+  cmd->callback([opt] {
+    if (opt->list) {
+      for (const auto& t : tuners::tuner_catalog()) std::cout << t.name << "\t" << t.description << "\n";
+      return;
+    }
+    TuningRequest r;
+    r.family = parse_family(opt->controller);
+    r.scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
+    r.tuner = opt->tuner;
+    r.budget = opt->budget;
+    r.seed = opt->seed;
+    r.threads = opt->threads;
+    r.gradient_boundary_layer = opt->gradient_boundary_layer;
+    for (const auto& b : opt->bounds) r.bounds.push_back(parse_bound_override(b));
+    r.tuner_options = tuners::parse_option_list(opt->tuner_options);
+    if (r.budget <= 0) throw std::invalid_argument("--budget must be > 0, got " + std::to_string(r.budget));
+    if (r.threads < 1) throw std::invalid_argument("--threads must be >= 1, got " + std::to_string(r.threads));
+    const ProgressLine progress(family_name(r.family) + " " + r.tuner, opt->quiet);
+    const tuners::Summary s = run_tuning(r, progress.callback());
+    if (!opt->out_dir.empty()) write_tuning_outputs(opt->out_dir, s, r);
+    if (opt->json)
+      std::cout << summary_to_json(s, r).dump(2) << std::endl;
+    else if (!opt->quiet)
+      std::cout << s.BriefReport() << std::endl;
+    if (!opt->json) {  // what was found and where it went, also with --quiet
+      const ParameterSpec spec = parameter_spec(r.family, r.scenario);
+      std::cout << "best cost " << format_double(s.best_cost) << " at";
+      for (Eigen::Index i = 0; i < s.best_theta.size(); ++i)
+        std::cout << ' ' << spec.names[static_cast<std::size_t>(i)] << '=' << format_double(s.best_theta[i]);
+      std::cout << '\n';
+      if (!opt->out_dir.empty()) std::cout << "wrote " << opt->out_dir << "/summary.json, trace.csv\n";
+    }
+  });
+}
+
+}  // namespace auvtune

@@ -1,0 +1,71 @@
+#include "closed_loop/batch_rollout.hpp"
+
+#include <exception>
+#include <stdexcept>
+
+
+// Lane width (kBatchLanes = 4, one ymm register per value): measured with
+// bench/rollout_benchmark.cpp BM_BatchChunk on the project's 2-core AMD EPYC (AVX2),
+// rollout_lanes flattened: 4 lanes ~24.6 M lane-steps/s, 8 lanes ~18.5 M (SMC; STA
+// alike). With 8 lanes (two ymm per value) the loop state no longer fits the 16 ymm
+// registers and spills; without flattening both are ~2x slower (values pass through
+// memory between the non-inlined law / model / sin-cos functions).
+
+namespace auvtune {
+namespace {
+
+// One unit of work: members [begin, begin + count) run in one chunk of `width` lanes.
+struct Chunk {
+  int begin;
+  int count;
+  int width;  // kBatchLanes, 4, 2, or 1 (= the scalar rollout)
+};
+
+std::vector<Chunk> plan_chunks(int members) {
+  std::vector<Chunk> chunks;
+  int begin = 0;
+  for (; begin + kBatchLanes <= members; begin += kBatchLanes) chunks.push_back({begin, kBatchLanes, kBatchLanes});
+  const int tail = members - begin;
+  if (tail > 0) {
+    int width = 1;
+    while (width < tail) width *= 2;
+    chunks.push_back({begin, tail, width});
+  }
+  return chunks;
+}
+
+}  // namespace
+
+bool has_lanes_path(ControllerFamily family) { return family->simulate_lanes != nullptr; }
+
+std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
+                                            const std::vector<Eigen::VectorXd>& population, int threads) {
+  for (const Eigen::VectorXd& theta : population) check_parameters(family, scenario, theta);
+  const int members = static_cast<int>(population.size());
+  std::vector<Indices<double>> out(population.size());
+  const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members) : std::vector<Chunk>{};
+  const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
+  // Nothing below throws for a checked θ, but an exception must not leave the OpenMP
+  // region (std::terminate): catch per unit and rethrow the lowest-indexed one after.
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(units));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : 1)
+  for (int u = 0; u < units; ++u) {
+    try {
+      if (!has_lanes_path(family)) {
+        out[u] = simulate(family, scenario, population[u]);
+        continue;
+      }
+      const Chunk& c = chunks[u];
+      const double* theta[kBatchLanes];
+      for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
+      family->simulate_lanes(scenario, theta, c.count, c.width, &out[c.begin]);
+    } catch (...) {
+      errors[u] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace auvtune

@@ -1,0 +1,123 @@
+// A population of rollouts advanced in lockstep across SIMD lanes (issue 5).
+//
+// rollout_lanes<N, Controller> runs up to N closed loops — one θ per lane, the same
+// scenario — through the SAME templates as the scalar rollout (closed_loop/rollout.hpp:
+// ClosedLoop, IndexAccumulator, rk4_step; the controller's law) instantiated with
+// S = Lanes<N> (plant/lanes.hpp). Lane l therefore performs exactly the IEEE operations
+// of rollout<double, Controller>(scenario, θ_l) and its Indices are bit-identical to
+// what simulate() returns for θ_l — every index, the objective, the non-finite flag and
+// steps_completed (tests/batch_rollout_test.cpp checks this with EXPECT_EQ).
+//
+// What differs from the scalar rollout, and why it does not show in the result:
+// - A lane whose state goes non-finite at step n is not stopped: the scalar rollout
+//   returns the indices of samples 0..n with objective = kNonFinitePenalty; here those
+//   indices are snapshotted for that lane at step n (they are exactly the scalar ones)
+//   and the lane keeps computing NaN/Inf garbage in lockstep until every real lane has
+//   finished, which costs time (the chunk runs to the horizon while any lane is alive)
+//   but never reaches the result.
+// - The tail of a population (fewer than N real lanes) is padded with copies of lane 0;
+//   padded lanes are computed and discarded.
+// - No trace (traces are for one rollout: use simulate()).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "closed_loop/controller_family.hpp"
+#include "plant/lanes.hpp"
+#include "closed_loop/rollout.hpp"
+
+namespace auvtune {
+
+// Lane width of the batched path, chosen by bench/rollout_benchmark.cpp
+// (BM_BatchChunk/{4,8}): see the comment in closed_loop/batch_rollout.cpp.
+inline constexpr int kBatchLanes = 4;
+
+namespace batch_detail {
+
+template <int N>
+Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
+  Indices<double> out;
+  for (int c = 0; c < 3; ++c) {
+    out.channel[c].iae = r.channel[c].iae[l];
+    out.channel[c].itae = r.channel[c].itae[l];
+    out.channel[c].ise = r.channel[c].ise[l];
+    out.channel[c].itse = r.channel[c].itse[l];
+    out.channel[c].rmse = r.channel[c].rmse[l];
+  }
+  out.objective = r.objective[l];
+  out.control_effort = r.control_effort[l];
+  out.chattering = r.chattering[l];
+  out.nonfinite = r.nonfinite;
+  out.steps_completed = r.steps_completed;
+  return out;
+}
+
+}  // namespace batch_detail
+
+// Runs `lanes_used` (1..N) rollouts of Controller on `scenario`, lane l with parameters
+// theta[l][0 .. Controller<double>::kParameters), and writes out[0 .. lanes_used).
+// Lanes lanes_used..N−1 are padded with theta[0]. The loop is rollout()'s (both call
+// ClosedLoop::sample and ClosedLoop::advance) with per-lane bookkeeping of the non-finite
+// exit. `flatten` inlines the whole step (law, model,
+// sin/cos, RK4) into this function so the lane values stay in registers: about 2x faster
+// than leaving the inlining to GCC's size heuristics (BM_BatchChunk).
+template <int N, template <typename> class Controller>
+__attribute__((flatten)) void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used,
+                   Indices<double>* out) {
+  using L = Lanes<N>;
+  using Loop = ClosedLoop<L, Controller>;
+  using State = typename Loop::State;
+  using Mask = LaneMask<N>;
+  constexpr int kParameters = Controller<double>::kParameters;
+
+  L theta_lanes[kParameters];
+  for (int p = 0; p < kParameters; ++p) {
+    theta_lanes[p] = L(0.0);
+    for (int l = 0; l < N; ++l) theta_lanes[p].set(l, theta[l < lanes_used ? l : 0][p]);
+  }
+
+  Loop loop(scenario, theta_lanes);
+  const long steps = scenario.steps();
+  IndexAccumulator<L> acc(scenario.step_s, steps);
+  State x = loop.initial_state();
+  Mask alive = Mask::all(true);
+  const Mask real = Mask::first(lanes_used);  // lanes that carry a population member (not padding)
+  for (long n = 0;; ++n) {
+    const typename Loop::Sample at_n = loop.sample(n, x, &acc);
+    if (n == steps) break;
+    x = loop.advance(n, x, at_n);
+    Mask finite = Mask::all(true);
+    for (int i = 0; i < Loop::kDim; ++i) finite = finite & is_finite(x[i]);
+    const Mask died = alive & !finite;
+    if (any_lane(died)) {
+      // The scalar rollout of these lanes stops here with samples 0..n accumulated.
+      IndexAccumulator<L> snapshot = acc;
+      const Indices<L> r = snapshot.finish(true, n);
+      for (int l = 0; l < lanes_used; ++l)
+        if (died[l]) out[l] = batch_detail::lane_indices(r, l);
+      alive = alive & finite;
+      if (!any_lane(alive & real)) return;
+    }
+  }
+  const Indices<L> r = acc.finish(false, steps);
+  for (int l = 0; l < lanes_used; ++l)
+    if (alive[l]) out[l] = batch_detail::lane_indices(r, l);
+}
+
+// Rollouts of a whole population for one controller family, bit-identical per member to
+// simulate(family, scenario, population[i]). Full chunks of kBatchLanes lanes, the tail in
+// the narrowest chunk (4, 2 lanes, or the scalar rollout) that holds it; chunks are
+// spread over `threads` OpenMP threads (≤ 0: 1). Each member's result depends on its θ
+// only, so it does not depend on `threads` or on the population's size or order.
+// Throws std::invalid_argument (from check_parameters) for the lowest-indexed invalid θ,
+// before any rollout runs. Defined in closed_loop/batch_rollout.cpp.
+std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
+                                            const std::vector<Eigen::VectorXd>& population,
+                                            int threads);
+
+// Whether simulate_batch runs `family` across SIMD lanes (otherwise it falls back to one
+// scalar simulate() per member, still over `threads` threads, with the same results).
+bool has_lanes_path(ControllerFamily family);
+
+}  // namespace auvtune

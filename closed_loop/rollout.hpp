@@ -1,0 +1,228 @@
+// One closed-loop rollout (SPEC §2–§3): plant + controller integrated by RK4, indices
+// accumulated at the samples t_n = n·h, n = 0..N. Written once for every scalar type.
+#pragma once
+
+#include <vector>
+
+#include "controllers/controller.hpp"
+#include "closed_loop/scenario.hpp"
+#include "plant/disturbance.hpp"
+#include "closed_loop/indices.hpp"
+#include "plant/rk4.hpp"
+
+namespace auvtune {
+
+// One row of an optional trace, at t_n (doubles: traces are for people and plots).
+struct TraceRow {
+  double t_s;
+  Vec3<double> pose, pose_ref, nu, tau, surface, lambda, k;
+};
+using Trace = std::vector<TraceRow>;
+
+// The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)].
+template <typename S, template <typename> class Controller>
+class ClosedLoop {
+ public:
+  using Ctrl = Controller<S>;
+  static constexpr int kStates = Ctrl::kStates;
+  static constexpr int kDim = 6 + kStates;
+  using State = Eigen::Matrix<S, kDim, 1>;
+  using Law = LawOutput<S, kStates>;
+
+  ClosedLoop(const Scenario& scenario, const S* theta)
+      : scenario_(scenario), plant_(scenario.simulated_plant()), controller_(scenario.controller_settings(), theta) {}
+
+  State initial_state() const {
+    State x;
+    for (int i = 0; i < 3; ++i) {
+      x[i] = S(scenario_.pose0[i]);
+      x[3 + i] = S(scenario_.nu0[i]);
+    }
+    controller_.initial_states(x.data() + 6);
+    return x;
+  }
+
+  ControlPoint<S> point(double t_s, const State& x) const {
+    ControlPoint<S> p;
+    p.t_s = t_s;
+    p.pose_earth = x.template head<3>();
+    p.nu_body = x.template segment<3>(3);
+    sin_cos(p.pose_earth[2], &p.sin_psi, &p.cos_psi);
+    p.ref = scenario_.reference.at(t_s);
+    return p;
+  }
+
+  Ctrl& controller() { return controller_; }
+
+  // ẋ given the control law output at this point; `force_extra` is the held
+  // disturbance E(t_n) (body frame).
+  State derivative(const ControlPoint<S>& p, const Law& law, const Vec3<double>& disturbance) const {
+    State xdot;
+    const Vec3<S> pose_rate = AuvModel::pose_rate(p.sin_psi, p.cos_psi, p.nu_body);
+    Vec3<S> force = applied(law.tau_body);
+    for (int i = 0; i < 3; ++i) force[i] = force[i] + S(disturbance[i]);
+    Vec3<S> nu_rel = p.nu_body;
+    if (scenario_.disturbance.current_speed_mps != 0.0) {
+      // Constant earth-frame current V_c: damping and Coriolis act on ν_r = ν − Jᵀ V_c
+      // (the usual simplification that neglects ν̇_c).
+      const double vc = scenario_.disturbance.current_speed_mps;
+      const double cd = cos_of(scenario_.disturbance.current_direction_rad);
+      const double sd = sin_of(scenario_.disturbance.current_direction_rad);
+      nu_rel[0] = nu_rel[0] - (p.cos_psi * S(vc * cd) + p.sin_psi * S(vc * sd));
+      nu_rel[1] = nu_rel[1] - (-p.sin_psi * S(vc * cd) + p.cos_psi * S(vc * sd));
+    }
+    const Vec3<S> nu_dot = plant_.body_acceleration(nu_rel, force);
+    for (int i = 0; i < 3; ++i) {
+      xdot[i] = pose_rate[i];
+      xdot[3 + i] = nu_dot[i];
+    }
+    for (int i = 0; i < kStates; ++i) xdot[6 + i] = law.state_rate[i];
+    return xdot;
+  }
+
+  // What the loop computes at a sample t_n = n·h.
+  struct Sample {
+    ControlPoint<S> point;  // state and reference at t_n
+    Law law;                // the law at t_n (after the controller's per-step update)
+    Vec3<S> tau_applied;    // τ(t_n) after saturation
+  };
+
+  // Sample n: the controller's per-step update (FSMC's scheduler), the law, and the
+  // indices' contribution of t_n (SPEC §3).
+  template <typename Accumulator>
+  Sample sample(long n, const State& x, Accumulator* acc) {
+    Sample out;
+    const double t = static_cast<double>(n) * scenario_.step_s;
+    out.point = point(t, x);
+    controller_.begin_step(out.point, x.data() + 6);
+    controller_.law(out.point, x.data() + 6, &out.law);
+    out.tau_applied = applied(out.law.tau_body);
+    Vec3<S> error;
+    for (int i = 0; i < 3; ++i) error[i] = out.point.pose_earth[i] - S(out.point.ref.pose[i]);
+    acc->add(n, error, out.tau_applied);
+    return out;
+  }
+
+  // x(t_n) → x(t_n+1) by RK4 (SPEC §2): the law at every stage in continuous mode, τ and
+  // ẋc held from t_n in sampled mode; the disturbance E(t_n) held over the step (SPEC §5).
+  State advance(long n, const State& x, const Sample& at_n) const {
+    const double h = scenario_.step_s;
+    const double t = static_cast<double>(n) * h;
+    const bool sampled = scenario_.mode == ControllerMode::kSampled;
+    const Vec3<double> e_dist =
+        scenario_.disturbance.level != 0.0
+            ? Vec3<double>(scenario_.disturbance.level * step_noise(scenario_.disturbance.seed, n))
+            : Vec3<double>::Zero();
+    const State k1 = derivative(at_n.point, at_n.law, e_dist);
+    auto f = [&](double ts, const State& xs) -> State {
+      const ControlPoint<S> ps = point(ts, xs);
+      if (sampled) return derivative(ps, at_n.law, e_dist);
+      Law ls;
+      controller_.law(ps, xs.data() + 6, &ls);
+      return derivative(ps, ls, e_dist);
+    };
+    return rk4_step(t, x, k1, h, f);
+  }
+
+  // Actuator saturation |τ_i| ≤ τ_max,i where τ_max,i > 0 (SPEC §5, beyond the paper).
+  Vec3<S> applied(const Vec3<S>& tau) const {
+    Vec3<S> out = tau;
+    for (int i = 0; i < 3; ++i) {
+      const double m = scenario_.disturbance.tau_max[i];
+      if (m > 0.0) out[i] = select(out[i] > S(m), S(m), select(out[i] < S(-m), S(-m), out[i]));
+    }
+    return out;
+  }
+
+ private:
+  const Scenario& scenario_;
+  AuvModel plant_;
+  Ctrl controller_;
+};
+
+// Accumulates the indices of SPEC §3 sample by sample.
+template <typename S>
+class IndexAccumulator {
+ public:
+  IndexAccumulator(double step_s, long steps) : h_(step_s), steps_(steps) {}
+
+  void add(long n, const Vec3<S>& error, const Vec3<S>& tau_applied) {
+    const double t = static_cast<double>(n) * h_;
+    const double w = (n == 0 || n == steps_) ? 0.5 * h_ : h_;  // trapezoid weight
+    for (int c = 0; c < 3; ++c) {
+      const S abs_e = abs_of(error[c]);
+      const S sq_e = error[c] * error[c];
+      ChannelIndices<S>& ch = out_.channel[c];
+      ch.iae = ch.iae + S(w) * abs_e;
+      ch.itae = ch.itae + S(w * t) * abs_e;
+      ch.ise = ch.ise + S(w) * sq_e;
+      ch.itse = ch.itse + S(w * t) * sq_e;
+      sum_sq_[c] = sum_sq_[c] + sq_e;
+    }
+    out_.control_effort = out_.control_effort +
+        S(w) * (tau_applied[0] * tau_applied[0] + tau_applied[1] * tau_applied[1] +
+                tau_applied[2] * tau_applied[2]);
+    if (n > 0) {
+      out_.chattering = out_.chattering + abs_of(tau_applied[0] - last_tau_[0]) +
+                        abs_of(tau_applied[1] - last_tau_[1]) + abs_of(tau_applied[2] - last_tau_[2]);
+    }
+    last_tau_ = tau_applied;
+  }
+
+  Indices<S> finish(bool nonfinite, long steps_completed) {
+    out_.nonfinite = nonfinite;
+    out_.steps_completed = steps_completed;
+    const S inv_samples(1.0 / static_cast<double>(steps_ + 1));
+    for (int c = 0; c < 3; ++c) out_.channel[c].rmse = sqrt_of(sum_sq_[c] * inv_samples);
+    out_.objective = out_.channel[0].itae + out_.channel[1].itae + out_.channel[2].itae;
+    if (nonfinite) out_.objective = S(kNonFinitePenalty);
+    return out_;
+  }
+
+ private:
+  double h_;
+  long steps_;
+  Indices<S> out_;
+  Vec3<S> sum_sq_ = Vec3<S>::Constant(S(0.0));
+  Vec3<S> last_tau_ = Vec3<S>::Constant(S(0.0));
+};
+
+template <typename S>
+inline Vec3<double> to_double(const Vec3<S>& v) {
+  return Vec3<double>(value_of(v[0]), value_of(v[1]), value_of(v[2]));
+}
+
+// Runs the closed loop of Controller with parameters θ on the scenario.
+// If `trace` is given, one row per sample is appended every `trace_every` steps.
+template <typename S, template <typename> class Controller>
+Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr,
+                   int trace_every = 1) {
+  using Loop = ClosedLoop<S, Controller>;
+  using State = typename Loop::State;
+  Loop loop(scenario, theta);
+  const long steps = scenario.steps();
+  IndexAccumulator<S> acc(scenario.step_s, steps);
+  State x = loop.initial_state();
+  bool nonfinite = false;
+  long n = 0;
+  for (;; ++n) {
+    const typename Loop::Sample at_n = loop.sample(n, x, &acc);
+    if (trace && n % trace_every == 0) {
+      trace->push_back({at_n.point.t_s, to_double(at_n.point.pose_earth), at_n.point.ref.pose,
+                        to_double(at_n.point.nu_body), to_double(at_n.tau_applied),
+                        to_double(at_n.law.surface), to_double(loop.controller().lambda_in_force()),
+                        to_double(loop.controller().k_in_force())});
+    }
+    if (n == steps) break;
+    x = loop.advance(n, x, at_n);
+    bool finite = true;
+    for (int i = 0; i < Loop::kDim; ++i) finite = finite && is_finite(x[i]);
+    if (!finite) {
+      nonfinite = true;
+      break;
+    }
+  }
+  return acc.finish(nonfinite, nonfinite ? n : steps);
+}
+
+}  // namespace auvtune

@@ -1,0 +1,63 @@
+// The typed, validated description of one closed-loop experiment (SPEC §2, §4, §5).
+// Built by closed_loop/scenario_file.hpp from scenarios/*.toml; everything below takes this.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "controllers/controller_settings.hpp"
+#include "plant/auv_model.hpp"
+#include "plant/reference.hpp"
+
+namespace auvtune {
+
+// Controller evaluation inside RK4 (SPEC §2).
+enum class ControllerMode {
+  kContinuous,  // law evaluated at every RK4 stage, controller integrators in the ODE
+  kSampled,     // τ computed at t_n and held over [t_n, t_n+1) (digital controller at 1/h)
+};
+
+
+
+// E(t) = level · n(t), n ~ N(0, I) per step, held over the step (SPEC §5), plus the
+// beyond-the-paper perturbations: constant ocean current, actuator saturation.
+struct Disturbance {
+  double level = 0.0;       // N (or N·m for yaw) per unit normal; 0 = nominal scenario
+  std::uint64_t seed = 1;   // seed of the per-step noise
+  double current_speed_mps = 0.0;     // constant earth-frame current
+  double current_direction_rad = 0.0; // direction of the current in the earth frame
+  Vec3<double> tau_max = Vec3<double>::Zero();  // |τ_i| ≤ tau_max_i; 0 = unlimited
+};
+
+
+struct Scenario {
+  std::string name = "paper";
+  Vec3<double> pose0 = Vec3<double>(1.0, 9.0, 0.5);  // ζ(0): x m, y m, ψ rad
+  Vec3<double> nu0 = Vec3<double>(1.0, 1.0, 0.1);    // ν(0): u m/s, v m/s, r rad/s
+  Reference reference;
+  double step_s = 1e-3;
+  double horizon_s = 40.0;
+  ControllerMode mode = ControllerMode::kContinuous;
+  AuvParameters plant;            // the simulated vehicle
+  double plant_mass_scale = 1.0;  // model mismatch: plant = nominal scaled
+  double plant_damping_scale = 1.0;
+  AuvParameters controller_model;  // what model-based control inverts (nominal)
+  Disturbance disturbance;
+  SurfaceKind surface = SurfaceKind::kProportional;
+  // Boundary layer φ of the switching law: 0 = exact sign(s) (the paper); φ > 0 replaces
+  // sign(s) by sat(s/φ) and |s| in STA's √|s| by √(s²+φ²) — a smoothed law offered to
+  // gradient tuners only, always labelled.
+  double boundary_layer = 0.0;
+  FuzzySettings fuzzy;
+
+  long steps() const { return static_cast<long>(horizon_s / step_s + 0.5); }
+  ControllerSettings controller_settings() const {
+    return ControllerSettings{controller_model, step_s, surface, boundary_layer, fuzzy};
+  }
+  AuvParameters simulated_plant() const {
+    return plant.scaled(plant_mass_scale, plant_damping_scale);
+  }
+};
+
+}  // namespace auvtune

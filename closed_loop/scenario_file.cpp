@@ -1,0 +1,276 @@
+#include "closed_loop/scenario_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+namespace auvtune {
+namespace {
+
+enum class Kind { kNumber, kInteger, kText };
+
+struct Field {
+  std::string key;
+  Kind kind;
+  std::string help;
+  std::function<void(Scenario&, double)> set_number;           // kNumber, kInteger
+  std::function<void(Scenario&, const std::string&)> set_text;  // kText
+};
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+Field number(std::string key, std::string help, std::function<void(Scenario&, double)> set) {
+  return Field{std::move(key), Kind::kNumber, std::move(help), std::move(set), nullptr};
+}
+Field integer(std::string key, std::string help, std::function<void(Scenario&, double)> set) {
+  return Field{std::move(key), Kind::kInteger, std::move(help), std::move(set), nullptr};
+}
+Field text(std::string key, std::string help, std::function<void(Scenario&, const std::string&)> set) {
+  return Field{std::move(key), Kind::kText, std::move(help), nullptr, std::move(set)};
+}
+
+const std::vector<Field>& schema() {
+  static const std::vector<Field> fields = [] {
+    std::vector<Field> f;
+    const char* ch[3] = {"x", "y", "psi"};
+    f.push_back(text("name", "scenario name (reports)", [](Scenario& s, const std::string& v) { s.name = v; }));
+    // Initial state (SPEC §2).
+    for (int i = 0; i < 3; ++i) {
+      const std::string unit = i < 2 ? "m" : "rad";
+      f.push_back(number(std::string("initial.") + ch[i], "ζ(0) " + std::string(ch[i]) + " (" + unit + ")",
+                         [i](Scenario& s, double v) { s.pose0[i] = v; }));
+    }
+    const char* nu[3] = {"u", "v", "r"};
+    for (int i = 0; i < 3; ++i) {
+      const std::string unit = i < 2 ? "m/s" : "rad/s";
+      f.push_back(number(std::string("initial.") + nu[i], "ν(0) " + std::string(nu[i]) + " (" + unit + ")",
+                         [i](Scenario& s, double v) { s.nu0[i] = v; }));
+    }
+    // Reference (SPEC §2).
+    f.push_back(number("reference.x_speed", "x_d = x_speed·t (m/s)", [](Scenario& s, double v) { s.reference.x_speed_mps = v; }));
+    f.push_back(number("reference.y_amplitude", "y_d = A sin(ωt): A (m)", [](Scenario& s, double v) { s.reference.y_amplitude_m = v; }));
+    f.push_back(number("reference.y_omega", "y_d = A sin(ωt): ω (rad/s)", [](Scenario& s, double v) { s.reference.y_omega_radps = v; }));
+    f.push_back(number("reference.psi", "ψ_d (rad)", [](Scenario& s, double v) { s.reference.psi_rad = v; }));
+    // Simulation.
+    f.push_back(number("simulation.step", "RK4 step h (s)", [](Scenario& s, double v) { s.step_s = v; }));
+    f.push_back(number("simulation.horizon", "horizon T (s), a whole number of steps", [](Scenario& s, double v) { s.horizon_s = v; }));
+    f.push_back(text("simulation.mode", "continuous | sampled", [](Scenario& s, const std::string& v) {
+      if (v == "continuous") s.mode = ControllerMode::kContinuous;
+      else if (v == "sampled") s.mode = ControllerMode::kSampled;
+      else throw std::invalid_argument("must be 'continuous' or 'sampled', got '" + v + "'");
+    }));
+    // Plant (Table 2 with Fossen's signs) and model mismatch.
+    struct P { const char* key; double AuvParameters::*member; const char* help; };
+    const P params[] = {
+        {"m", &AuvParameters::m_kg, "mass (kg)"}, {"Iz", &AuvParameters::iz_kgm2, "yaw inertia (kg m²)"},
+        {"X_udot", &AuvParameters::x_udot_kg, "added mass (kg)"}, {"Y_vdot", &AuvParameters::y_vdot_kg, "added mass (kg)"},
+        {"N_rdot", &AuvParameters::n_rdot_kgm2, "added inertia (kg m²)"}, {"X_u", &AuvParameters::x_u, "linear damping (kg/s)"},
+        {"Y_v", &AuvParameters::y_v, "linear damping (kg/s)"}, {"N_r", &AuvParameters::n_r, "linear damping (kg m²/s)"},
+        {"X_uu", &AuvParameters::x_uu, "quadratic damping (kg/m)"}, {"Y_vv", &AuvParameters::y_vv, "quadratic damping (kg/m)"},
+        {"N_rr", &AuvParameters::n_rr, "quadratic damping (kg m²)"}};
+    for (const P& p : params) {
+      auto member = p.member;
+      f.push_back(number(std::string("plant.") + p.key, std::string("vehicle ") + p.help + "; also the controller's model",
+                         [member](Scenario& s, double v) { s.plant.*member = v; s.controller_model.*member = v; }));
+    }
+    f.push_back(number("plant.mass_scale", "model mismatch: simulated inertia × this, controller keeps nominal",
+                       [](Scenario& s, double v) { s.plant_mass_scale = v; }));
+    f.push_back(number("plant.damping_scale", "model mismatch: simulated damping × this, controller keeps nominal",
+                       [](Scenario& s, double v) { s.plant_damping_scale = v; }));
+    // Disturbances (SPEC §5).
+    f.push_back(number("disturbance.level", "E = level · N(0, I) per step (N, N, N·m); 0 = none",
+                       [](Scenario& s, double v) { s.disturbance.level = v; }));
+    f.push_back(integer("disturbance.seed", "seed of the disturbance noise", [](Scenario& s, double v) {
+      s.disturbance.seed = static_cast<std::uint64_t>(v);
+    }));
+    f.push_back(number("disturbance.current_speed", "constant ocean current (m/s)", [](Scenario& s, double v) { s.disturbance.current_speed_mps = v; }));
+    f.push_back(number("disturbance.current_direction", "current direction, earth frame (rad)", [](Scenario& s, double v) { s.disturbance.current_direction_rad = v; }));
+    const char* tau[3] = {"tau_max_surge", "tau_max_sway", "tau_max_yaw"};
+    for (int i = 0; i < 3; ++i)
+      f.push_back(number(std::string("actuator.") + tau[i], "actuator saturation |τ| ≤ this (N or N·m); 0 = none",
+                         [i](Scenario& s, double v) { s.disturbance.tau_max[i] = v; }));
+    // Controller options (SPEC §4).
+    f.push_back(text("controller.surface", "proportional (s = ė + Λe) | integral (s = ė + Λ∫e, as printed; SMC only)",
+                     [](Scenario& s, const std::string& v) {
+      if (v == "proportional") s.surface = SurfaceKind::kProportional;
+      else if (v == "integral") s.surface = SurfaceKind::kIntegral;
+      else throw std::invalid_argument("must be 'proportional' or 'integral', got '" + v + "'");
+    }));
+    f.push_back(number("controller.boundary_layer", "φ: 0 = sign(s) (paper); > 0 = sat(s/φ), smoothed law for gradient tuners",
+                       [](Scenario& s, double v) { s.boundary_layer = v; }));
+    // Fuzzy scheduler (SPEC §4).
+    for (int i = 0; i < 3; ++i) {
+      f.push_back(number(std::string("fuzzy.s_range_") + ch[i], "S: a = min(|s|/S, 1)", [i](Scenario& s, double v) { s.fuzzy.s_range[i] = v; }));
+      f.push_back(number(std::string("fuzzy.sdot_range_") + ch[i], "Ṡ: b = min(|ṡ|/Ṡ, 1)", [i](Scenario& s, double v) { s.fuzzy.sdot_range[i] = v; }));
+    }
+    f.push_back(number("fuzzy.lambda_min", "λ output universe, lower", [](Scenario& s, double v) { s.fuzzy.lambda_lo = v; }));
+    f.push_back(number("fuzzy.lambda_max", "λ output universe, upper", [](Scenario& s, double v) { s.fuzzy.lambda_hi = v; }));
+    f.push_back(number("fuzzy.k_min", "k output universe, lower", [](Scenario& s, double v) { s.fuzzy.k_lo = v; }));
+    f.push_back(number("fuzzy.k_max", "k output universe, upper", [](Scenario& s, double v) { s.fuzzy.k_hi = v; }));
+    f.push_back(text("fuzzy.centroid", "exact (analytic) | sampled (reference mode)", [](Scenario& s, const std::string& v) {
+      if (v == "exact") s.fuzzy.centroid = CentroidKind::kExact;
+      else if (v == "sampled") s.fuzzy.centroid = CentroidKind::kSampled;
+      else throw std::invalid_argument("must be 'exact' or 'sampled', got '" + v + "'");
+    }));
+    f.push_back(integer("fuzzy.centroid_samples", "points of the sampled centroid (MATLAB: 101)",
+                        [](Scenario& s, double v) {
+                          // Clamped before the cast (no overflow); validate_scenario rejects > 10^7.
+                          s.fuzzy.centroid_samples = static_cast<int>(std::min(v, 1e9));
+                        }));
+    return f;
+  }();
+  return fields;
+}
+
+const Field& find_field(const std::string& key, const std::string& where) {
+  for (const Field& f : schema())
+    if (f.key == key) return f;
+  // A leaf name unique across sections ("surface" for "controller.surface").
+  const Field* match = nullptr;
+  int count = 0;
+  for (const Field& f : schema()) {
+    const auto dot = f.key.rfind('.');
+    const std::string leaf = dot == std::string::npos ? f.key : f.key.substr(dot + 1);
+    if (leaf == key) { match = &f; ++count; }
+  }
+  if (count == 1) return *match;
+  if (count > 1) fail(where, "key '" + key + "' is ambiguous; use its full dotted name");
+  fail(where, "unknown key '" + key + "' (see scenarios/paper.toml for the known keys)");
+}
+
+void apply_number(const Field& f, Scenario& s, double v, const std::string& where) {
+  if (!std::isfinite(v)) fail(where, "key '" + f.key + "' must be finite, got " + fmt(v));
+  if (f.kind == Kind::kInteger && (v != std::floor(v) || v < 0 || v > 9007199254740992.0))
+    fail(where, "key '" + f.key + "' must be an integer in [0, 2^53], got " + fmt(v));
+  f.set_number(s, v);
+}
+
+void apply_text(const Field& f, Scenario& s, const std::string& v, const std::string& where) {
+  try {
+    f.set_text(s, v);
+  } catch (const std::invalid_argument& e) {
+    fail(where, "key '" + f.key + "' " + e.what());
+  }
+}
+
+const char* kind_name(Kind k) {
+  return k == Kind::kNumber ? "a number" : (k == Kind::kInteger ? "an integer" : "a string");
+}
+
+void apply_toml(const toml::table& table, const std::string& prefix, Scenario& s, const std::string& file) {
+  for (auto&& [k, node] : table) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = node.as_table()) {
+      apply_toml(*sub, key, s, file);
+      continue;
+    }
+    const std::string where = file + ": key '" + key + "'";
+    const Field* field = nullptr;
+    for (const Field& f : schema())
+      if (f.key == key) field = &f;
+    if (!field) fail(file, "unknown key '" + key + "'");
+    if (field->kind == Kind::kText) {
+      if (!node.is_string()) fail(file, "key '" + key + "' must be " + kind_name(field->kind));
+      apply_text(*field, s, *node.value<std::string>(), file);
+    } else if (node.is_integer()) {
+      apply_number(*field, s, static_cast<double>(*node.value<int64_t>()), file);
+    } else if (node.is_floating_point() && field->kind == Kind::kNumber) {
+      apply_number(*field, s, *node.value<double>(), file);
+    } else {
+      fail(file, "key '" + key + "' must be " + kind_name(field->kind));
+    }
+  }
+}
+
+void apply_override(const std::string& assignment, Scenario& s) {
+  const std::string where = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) fail(where, "expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const Field& f = find_field(key, where);
+  if (f.kind == Kind::kText) {
+    apply_text(f, s, value, where);
+    return;
+  }
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size())
+    fail(where, "key '" + f.key + "' must be " + kind_name(f.kind) + ", got '" + value + "'");
+  apply_number(f, s, v, where);
+}
+
+}  // namespace
+
+void validate_scenario(const Scenario& s) {
+  const std::string w = "scenario '" + s.name + "'";
+  if (!(s.step_s > 0.0)) fail(w, "simulation.step must be > 0, got " + fmt(s.step_s));
+  if (!(s.horizon_s > 0.0)) fail(w, "simulation.horizon must be > 0, got " + fmt(s.horizon_s));
+  const double n = s.horizon_s / s.step_s;
+  if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
+    fail(w, "simulation.horizon " + fmt(s.horizon_s) + " is not a whole number of steps of " + fmt(s.step_s) +
+                " (" + fmt(n) + " steps)");
+  if (n > 1e9) fail(w, "simulation.horizon / step = " + fmt(n) + " steps is too many");
+  const AuvParameters p = s.simulated_plant();
+  if (!(p.m_u() > 0 && p.m_v() > 0 && p.m_r() > 0))
+    fail(w, "the plant's inertia M must be positive definite (check plant.m, plant.Iz, added masses, mass_scale)");
+  if (s.plant_mass_scale <= 0) fail(w, "plant.mass_scale must be > 0, got " + fmt(s.plant_mass_scale));
+  if (s.plant_damping_scale < 0) fail(w, "plant.damping_scale must be >= 0, got " + fmt(s.plant_damping_scale));
+  if (s.disturbance.level < 0) fail(w, "disturbance.level must be >= 0, got " + fmt(s.disturbance.level));
+  for (int i = 0; i < 3; ++i) {
+    if (s.disturbance.tau_max[i] < 0) fail(w, "actuator.tau_max must be >= 0, got " + fmt(s.disturbance.tau_max[i]));
+    if (!(s.fuzzy.s_range[i] > 0)) fail(w, "fuzzy.s_range must be > 0, got " + fmt(s.fuzzy.s_range[i]));
+    if (!(s.fuzzy.sdot_range[i] > 0)) fail(w, "fuzzy.sdot_range must be > 0, got " + fmt(s.fuzzy.sdot_range[i]));
+  }
+  if (s.boundary_layer < 0) fail(w, "controller.boundary_layer must be >= 0, got " + fmt(s.boundary_layer));
+  if (!(s.fuzzy.lambda_lo < s.fuzzy.lambda_hi))
+    fail(w, "fuzzy.lambda_min " + fmt(s.fuzzy.lambda_lo) + " must be < fuzzy.lambda_max " + fmt(s.fuzzy.lambda_hi));
+  if (!(s.fuzzy.k_lo < s.fuzzy.k_hi))
+    fail(w, "fuzzy.k_min " + fmt(s.fuzzy.k_lo) + " must be < fuzzy.k_max " + fmt(s.fuzzy.k_hi));
+  if (s.fuzzy.centroid_samples < 2 || s.fuzzy.centroid_samples > 10000000)
+    fail(w, "fuzzy.centroid_samples must be in [2, 10^7], got " + std::to_string(s.fuzzy.centroid_samples));
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  Scenario s;
+  if (!path.empty()) {
+    toml::table table;
+    try {
+      table = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+      std::ostringstream os;
+      os << "malformed TOML: " << e.description() << " (line " << e.source().begin.line << ", column "
+         << e.source().begin.column << ")";
+      fail(path, os.str());
+    }
+    apply_toml(table, "", s, path);
+  }
+  for (const std::string& o : overrides) apply_override(o, s);
+  validate_scenario(s);
+  return s;
+}
+
+std::vector<std::pair<std::string, std::string>> scenario_keys() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Field& f : schema()) out.emplace_back(f.key, f.help);
+  return out;
+}
+
+}  // namespace auvtune

@@ -1,0 +1,89 @@
+// The tuner tournament's plan and its on-disk state (`auvtune compare`, issue 6).
+//
+// Layout of DIR (every file is written atomically, each run as it completes):
+//   DIR/runs/<controller>/<tuner_dir>/seed-<k>/   one run: summary.json + trace.csv +
+//       best_so_far.csv (eval,wall_time_s,value,best_so_far at every improvement and at
+//       the last evaluation), or failed.json {"message": ...} if the run threw / crashed.
+//       <tuner_dir> is the registry name with ':' replaced by '_' (nlopt_LN_BOBYQA).
+//   DIR/tables/    every table that does not depend on timing: byte-identical between an
+//                  uninterrupted compare and an interrupted one finished with --resume.
+//   DIR/wall/      everything measured in wall seconds (depends on the machine and load).
+//   DIR/ioh/       IOHprofiler-format logs (one folder per tuner) for IOHanalyzer.
+//   DIR/plots/     PNGs (gnuplot), each with its .gp script and drawn from tables/ or wall/.
+//   DIR/compare.md the report.
+//
+// Deterministic tuners (TunerInfo::stochastic == false) give the same result for every
+// seed, so they are run once (seed 1) and that one run stands for every seed in the
+// rankings; the tables say so ("deterministic", runs = 1).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "closed_loop/controller_family.hpp"
+#include "closed_loop/scenario.hpp"
+
+namespace auvtune {
+
+struct CompareConfig {
+  std::vector<ControllerFamily> controllers;
+  std::vector<std::string> tuners;     // registry names, in table order
+  int seeds = 10;                      // seeds 1..seeds for stochastic tuners
+  int budget = 5000;
+  Scenario scenario;
+  std::string scenario_file;           // as given (for the report)
+  std::vector<std::string> overrides;  // --set, as given (for the report and workers)
+  std::filesystem::path out_dir;
+  // Test hooks (hidden options): the run "<controller>/<tuner>/<seed>" throws / aborts.
+  std::string fail_run, crash_run;
+};
+
+struct RunSpec {
+  ControllerFamily family;
+  std::string tuner;
+  int seed = 1;
+  bool deterministic = false;
+  std::string id() const;  // "smc/pso/3"
+};
+
+std::string tuner_dir_name(const std::string& tuner);
+std::filesystem::path run_dir(const CompareConfig& config, const RunSpec& run);
+
+// Every run of the tournament in a fixed order: seed-major (seed 1 of every controller and
+// tuner first), so that a partial tournament holds whole seeds.
+std::vector<RunSpec> plan_runs(const CompareConfig& config);
+
+enum class RunState { kPending, kFinished, kFailed };
+// Finished: summary.json exists; failed: failed.json exists. Throws std::invalid_argument
+// if a finished run was made with a different budget, seed, scenario step or horizon
+// (a --resume into a directory of another tournament).
+RunState run_state(const CompareConfig& config, const RunSpec& run);
+
+// Executes one run in this process and writes its directory (summary.json, trace.csv,
+// best_so_far.csv, or failed.json if it throws). Never throws for a failing run.
+// Returns true if the run succeeded.
+bool execute_run(const CompareConfig& config, const RunSpec& run);
+
+// failed.json with `message`.
+void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message);
+
+// What the report reads back from a run directory.
+struct RunRecord {
+  RunSpec spec;
+  bool failed = false;
+  std::string message;                // failed.json's message, or the termination reason
+  double found_cost = 0.0;            // best_cost
+  double validated_mean = 0.0, validated_stddev = 0.0;
+  int evaluations_used = 0;
+  double wall_time_s = 0.0;
+  std::vector<double> best_theta;
+  // best_so_far.csv
+  std::vector<int> eval;
+  std::vector<double> time_s, value, best;
+};
+// Reads it (pending runs are not records: std::nullopt).
+std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& run);
+
+}  // namespace auvtune

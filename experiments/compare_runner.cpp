@@ -1,0 +1,201 @@
+#include "experiments/compare_runner.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "support/atomic_file.hpp"
+#include "tuners/trace.hpp"
+#include "tuners/tuner_registry.hpp"
+
+#ifdef AUVTUNE_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace auvtune {
+
+RunSpec parse_run_id(const std::string& id) {
+  const auto a = id.find('/');
+  const auto b = id.rfind('/');
+  if (a == std::string::npos || a == b) throw std::invalid_argument("run id '" + id + "': expected controller/tuner/seed");
+  RunSpec r;
+  r.family = parse_family(id.substr(0, a));
+  r.tuner = id.substr(a + 1, b - a - 1);
+  r.deterministic = !tuners::tuner_info(r.tuner).stochastic;
+  try {
+    r.seed = std::stoi(id.substr(b + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument("run id '" + id + "': seed must be an integer");
+  }
+  return r;
+}
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// This process's own argv, from /proc/self/cmdline.
+std::vector<std::string> own_command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> out;
+  std::string arg;
+  while (std::getline(in, arg, '\0')) out.push_back(arg);
+  if (out.empty()) throw std::runtime_error("cannot read /proc/self/cmdline");
+  return out;
+}
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return "worker exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "worker killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "worker ended with wait status " + std::to_string(status);
+}
+
+void report_done(const CompareConfig& config, const RunSpec& run, int done, int total, bool quiet) {
+  if (quiet) return;
+  const std::filesystem::path dir = run_dir(config, run);
+  std::string what;
+  try {
+    if (std::filesystem::exists(dir / "summary.json")) {
+      const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "best %.6g, validated %.6g, %d evals, %.1f s", j["best_cost"].get<double>(),
+                    j.contains("validated") ? j["validated"]["mean"].get<double>() : j["best_cost"].get<double>(),
+                    j["evaluations_used"].get<int>(), j["wall_time_s"].get<double>());
+      what = buf;
+    } else if (std::filesystem::exists(dir / "failed.json")) {
+      what = "FAILED: " + nlohmann::json::parse(read_file(dir / "failed.json")).value("message", std::string());
+    }
+  } catch (const std::exception& e) {
+    what = std::string("(unreadable: ") + e.what() + ")";
+  }
+  std::fprintf(stderr, "compare: [%d/%d] %s: %s\n", done, total, run.id().c_str(), what.c_str());
+}
+
+}  // namespace
+
+int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet) {
+  const std::vector<std::string> base = own_command_line();
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_stop_signal = 0;
+
+  std::map<pid_t, size_t> active;
+  size_t next = 0;
+  int done = 0, succeeded = 0;
+  const pid_t parent = ::getpid();
+  while ((next < pending.size() || !active.empty()) && !g_stop_signal) {
+    while (next < pending.size() && static_cast<int>(active.size()) < processes && !g_stop_signal) {
+      std::vector<std::string> args = base;
+      args.push_back("--worker-run");
+      args.push_back(pending[next].id());
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      std::fflush(nullptr);
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);
+        ::execv("/proc/self/exe", argv.data());
+        std::fprintf(stderr, "compare: exec failed: %s\n", std::strerror(errno));
+        ::_exit(127);
+      }
+      active[pid] = next++;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
+    }
+    const auto it = active.find(pid);
+    if (it == active.end()) continue;
+    const RunSpec& run = pending[it->second];
+    active.erase(it);
+    if (g_stop_signal) break;
+    const std::filesystem::path dir = run_dir(config, run);
+    const bool ok_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!ok_exit && !std::filesystem::exists(dir / "summary.json") && !std::filesystem::exists(dir / "failed.json"))
+      write_failed(config, run, describe_status(status));
+    if (std::filesystem::exists(dir / "summary.json")) ++succeeded;
+    report_done(config, run, ++done, static_cast<int>(pending.size()), quiet);
+  }
+  if (g_stop_signal) {
+    for (const auto& [pid, index] : active) ::kill(pid, SIGTERM);
+    for (const auto& [pid, index] : active) {
+      int status;
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    throw std::runtime_error("interrupted by signal " + std::to_string(g_stop_signal) +
+                             "; finished runs are on disk, rerun with --resume");
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return succeeded;
+}
+
+bool mpi_launched() {
+#ifdef AUVTUNE_HAVE_MPI
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_SIZE");
+#else
+  return false;
+#endif
+}
+
+MpiSession::MpiSession() {
+#ifdef AUVTUNE_HAVE_MPI
+  if (!mpi_launched()) return;
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) MPI_Init(nullptr, nullptr);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  active_ = true;
+#endif
+}
+
+MpiSession::~MpiSession() {
+#ifdef AUVTUNE_HAVE_MPI
+  if (active_) MPI_Finalize();
+#endif
+}
+
+void MpiSession::barrier() const {
+#ifdef AUVTUNE_HAVE_MPI
+  if (active_) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+int run_on_ranks(const CompareConfig& config, const std::vector<RunSpec>& pending, const MpiSession& mpi, bool quiet) {
+  int succeeded = 0, done = 0;
+  const int mine = static_cast<int>((pending.size() + mpi.size() - 1 - mpi.rank()) / mpi.size());
+  for (size_t i = static_cast<size_t>(mpi.rank()); i < pending.size(); i += static_cast<size_t>(mpi.size())) {
+    if (execute_run(config, pending[i])) ++succeeded;
+    report_done(config, pending[i], ++done, mine, quiet);
+  }
+  return succeeded;
+}
+
+}  // namespace auvtune

@@ -1,0 +1,58 @@
+// Indices and traces as JSON / CSV (the formats `simulate`, `tune` and reports share).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "closed_loop/indices.hpp"
+#include "closed_loop/rollout.hpp"
+
+namespace auvtune {
+
+inline const char* kIndexNames[5] = {"IAE", "ITAE", "ISE", "ITSE", "RMSE"};
+
+inline double index_value(const ChannelIndices<double>& c, int index) {
+  switch (index) {
+    case 0: return c.iae;
+    case 1: return c.itae;
+    case 2: return c.ise;
+    case 3: return c.itse;
+    default: return c.rmse;
+  }
+}
+
+// {"objective":…, "indices":{"x":{"IAE":…},…}, "control_effort":…, "chattering":…, "nonfinite":…}
+inline nlohmann::json indices_to_json(const Indices<double>& r) {
+  nlohmann::json j;
+  j["objective"] = r.objective;
+  nlohmann::json idx;
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 5; ++i) idx[channel_name(c)][kIndexNames[i]] = index_value(r.channel[c], i);
+  j["indices"] = idx;
+  j["control_effort"] = r.control_effort;
+  j["chattering"] = r.chattering;
+  j["nonfinite"] = r.nonfinite;
+  j["steps_completed"] = r.steps_completed;
+  return j;
+}
+
+// One row per sample: t, ζ, ζ_d, ν, τ, s, λ and k in force.
+inline std::string trace_to_csv(const Trace& trace) {
+  std::string out =
+      "t_s,x_m,y_m,psi_rad,x_ref_m,y_ref_m,psi_ref_rad,u_mps,v_mps,r_radps,tau_surge_N,tau_sway_N,"
+      "tau_yaw_Nm,s_x,s_y,s_psi,lambda_x,lambda_y,lambda_psi,k_x,k_y,k_psi\n";
+  char buf[64];
+  for (const TraceRow& row : trace) {
+    std::snprintf(buf, sizeof buf, "%.6f", row.t_s);
+    out += buf;
+    for (const Vec3<double>* v : {&row.pose, &row.pose_ref, &row.nu, &row.tau, &row.surface, &row.lambda, &row.k})
+      for (int i = 0; i < 3; ++i) {
+        std::snprintf(buf, sizeof buf, ",%.10g", (*v)[i]);
+        out += buf;
+      }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace auvtune

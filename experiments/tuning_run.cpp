@@ -1,0 +1,133 @@
+#include "experiments/tuning_run.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "support/atomic_file.hpp"
+#include "objectives/auv_objective.hpp"
+#include "tuners/evaluation_budget.hpp"
+#include "tuners/trace.hpp"
+#include "tuners/tuner_registry.hpp"
+
+namespace auvtune {
+
+BoundOverride parse_bound_override(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || colon == std::string::npos)
+    throw std::invalid_argument("--bound '" + text + "': expected name=lo:hi");
+  BoundOverride b;
+  b.name = text.substr(0, eq);
+  try {
+    std::size_t u1 = 0, u2 = 0;
+    const std::string lo = text.substr(eq + 1, colon - eq - 1), hi = text.substr(colon + 1);
+    b.lower = std::stod(lo, &u1);
+    b.upper = std::stod(hi, &u2);
+    if (u1 != lo.size() || u2 != hi.size()) throw std::invalid_argument("trailing characters");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--bound '" + text + "': lo and hi must be numbers");
+  }
+  return b;
+}
+
+namespace {
+
+// The AUV objective with the request's bound overrides applied.
+class BoundedAuvObjective : public AuvObjective {
+ public:
+  BoundedAuvObjective(const TuningRequest& r)
+      : AuvObjective(r.family, r.scenario, AuvObjectiveOptions{.gradient_boundary_layer = r.gradient_boundary_layer}) {
+    bounds_ = AuvObjective::bounds();
+    const std::vector<std::string> n = names();
+    for (const BoundOverride& b : r.bounds) {
+      int index = -1;
+      for (int i = 0; i < static_cast<int>(n.size()); ++i)
+        if (n[i] == b.name) index = i;
+      if (index < 0) {
+        std::string known;
+        for (const auto& s : n) known += (known.empty() ? "" : ", ") + s;
+        throw std::invalid_argument("--bound: unknown parameter '" + b.name + "' for controller " +
+                                    family_name(r.family) + "; known: " + known);
+      }
+      if (!(b.lower <= b.upper) || !std::isfinite(b.lower) || !std::isfinite(b.upper)) {
+        std::ostringstream os;
+        os << "--bound " << b.name << ": lower " << b.lower << " > upper " << b.upper
+           << " (both must be finite, lower <= upper)";
+        throw std::invalid_argument(os.str());
+      }
+      bounds_.lower[index] = b.lower;
+      bounds_.upper[index] = b.upper;
+    }
+    tuners::check_bounds(bounds_, dimension());
+  }
+  tuners::Bounds bounds() const override { return bounds_; }
+
+ private:
+  tuners::Bounds bounds_;
+};
+
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+}  // namespace
+
+tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress) {
+  // Unknown tuner or option: invalid_argument before any work.
+  tuners::check_tuner_options(request.tuner, request.tuner_options);
+  const BoundedAuvObjective objective(request);
+  tuners::TunerRunOptions run;
+  run.budget = request.budget;
+  run.seed = request.seed;
+  run.threads = request.threads;
+  run.validate = request.validate;
+  run.progress = std::move(progress);
+  return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
+}
+
+nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r) {
+  const BoundedAuvObjective objective(r);
+  nlohmann::json j;
+  j["controller"] = family_name(r.family);
+  j["tuner"] = s.tuner;
+  j["tuner_options"] = r.tuner_options;
+  j["seed"] = r.seed;
+  j["budget"] = r.budget;
+  j["threads"] = r.threads;
+  j["scenario"] = r.scenario.name;
+  j["step_s"] = r.scenario.step_s;
+  j["horizon_s"] = r.scenario.horizon_s;
+  j["gradient_boundary_layer"] = r.gradient_boundary_layer;
+  j["parameter_names"] = objective.names();
+  j["lower"] = to_vector(objective.bounds().lower);
+  j["upper"] = to_vector(objective.bounds().upper);
+  j["termination_reason"] = tuners::to_string(s.termination_reason);
+  j["message"] = s.message;
+  j["best_theta"] = to_vector(s.best_theta);
+  j["params"] = to_vector(s.best_theta);  // so `simulate --params summary.json` works
+  j["best_cost"] = s.best_cost;
+  j["initial_cost"] = s.initial_cost;
+  j["evaluations_used"] = s.evaluations_used;
+  // Rollouts whose state went non-finite score exactly the penalty (SPEC §3): count them.
+  int nonfinite = 0;
+  for (const tuners::TraceRow& row : s.trace) nonfinite += row.value == kNonFinitePenalty ? 1 : 0;
+  j["nonfinite_rollouts"] = nonfinite;
+  j["gradient_evaluations"] = s.gradient_evaluations;
+  j["wall_time_s"] = s.wall_time_s;
+  j["iteration_best_cost"] = s.iteration_best_cost;
+  if (s.has_validated) {
+    j["validated"] = {{"mean", s.validated.mean}, {"stddev", s.validated.stddev}, {"min", s.validated.min},
+                      {"max", s.validated.max}, {"values", s.validated.values}};
+  }
+  j["brief_report"] = s.BriefReport();
+  return j;
+}
+
+void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summary& summary,
+                          const TuningRequest& request) {
+  std::ostringstream trace;
+  tuners::write_trace_csv(trace, summary.trace);
+  write_file_atomically(dir / "trace.csv", trace.str());
+  write_file_atomically(dir / "summary.json", summary_to_json(summary, request).dump(2) + "\n");
+}
+
+}  // namespace auvtune

@@ -1,0 +1,50 @@
+// One tuning run of one controller family by one tuner: what `tune` runs, and what
+// `compare` and `reproduce` run many times. Also the run's on-disk form
+// (summary.json + trace.csv), written atomically.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "closed_loop/controller_family.hpp"
+#include "tuners/tuner_options.hpp"
+#include "tuners/tuner.hpp"
+
+namespace auvtune {
+
+struct BoundOverride {
+  std::string name;  // parameter name, e.g. "lambda_psi"
+  double lower, upper;
+};
+
+struct TuningRequest {
+  ControllerFamily family = parse_family("smc");
+  Scenario scenario;
+  std::string tuner = "pso";
+  tuners::OptionMap tuner_options;  // `--opt key=value`, read by the tuner's entry
+  int budget = 5000;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  bool validate = true;
+  // φ of the smoothed switching law used only for gradients (0: exact law; SPEC §4).
+  double gradient_boundary_layer = 0.0;
+  std::vector<BoundOverride> bounds;  // on top of the paper's bounds
+};
+
+// Parses "name=lo:hi"; throws std::invalid_argument naming the text.
+BoundOverride parse_bound_override(const std::string& text);
+
+// Runs it; throws std::invalid_argument for bad requests (unknown tuner, budget <= 0,
+// lo > hi, unknown parameter name).
+tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress = {});
+
+nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request);
+
+// DIR/summary.json and DIR/trace.csv, each complete or absent.
+void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summary& summary,
+                          const TuningRequest& request);
+
+}  // namespace auvtune

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the build tree into a fresh prefix, builds the consumer project against it with
+# find_package(auvtune), runs it from outside both trees, and checks that every family's
+# ITAE sum equals what the installed `auvtune simulate` prints for the same θ.
+set -euo pipefail
+build="$1"; src="$2"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$src" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/build" -j2 >/dev/null
+cd "$work"
+export AUVTUNE_DATA_DIR="$work/prefix/share/auvtune"  # the consumer lives outside the prefix
+out="$("$work/build/consumer")"
+echo "$out"
+[ "$(echo "$out" | wc -l)" -ge 4 ] || { echo "consumer printed fewer than 4 families" >&2; exit 1; }
+while read -r family value; do
+  want="$(env -u AUVTUNE_DATA_DIR "$work/prefix/bin/auvtune" simulate --controller "$family" --params centre --set horizon=2 --json |
+          python3 -c 'import json,sys; print(repr(json.load(sys.stdin)["objective"]))')"
+  python3 - "$family" "$value" "$want" <<'PY'
+import sys
+family, got, want = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+if got != want:
+    sys.exit(f"{family}: consumer {got!r} != installed CLI {want!r}")
+print(f"{family}: consumer == installed CLI ({got!r})")
+PY
+done <<< "$out"
