@@ -88,6 +88,7 @@ auvtune_layer(objectives
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
           experiments/reproduce_run.cpp experiments/parameters_io.cpp
+          experiments/landscape_slice.cpp
   DEPS auvtune_objectives nlohmann_json::nlohmann_json)
 if(MPI_CXX_FOUND)
   target_link_libraries(auvtune_experiments PUBLIC MPI::MPI_CXX)
@@ -180,6 +181,11 @@ if(AUVTUNE_BUILD_TESTS)
   # The layers only depend downward: every #include checked against the declared order.
   add_test(NAME layering COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layering_test.py
                                  ${PROJECT_SOURCE_DIR})
+  add_test(NAME layering_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layering_test.py
+                                           --self-test ${PROJECT_SOURCE_DIR})
+  # The library and the CLI configure without GoogleTest, Google Benchmark and fuzzylite.
+  add_test(NAME configure_without_test_dependencies
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/configure_minimal.sh ${PROJECT_SOURCE_DIR})
   if(AUVTUNE_BUILD_BENCHMARKS)
     add_test(NAME callgrind_regression
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/callgrind_check.sh $<TARGET_FILE:callgrind_rollout>)

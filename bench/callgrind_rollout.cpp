@@ -1,4 +1,4 @@
-// A fixed, short workload for the instruction-count regression check (issue 5):
+// A fixed, short workload for the instruction-count regression check:
 // scripts/callgrind_check.sh runs this under `valgrind --tool=callgrind` and counts the
 // instructions (Ir) executed inside callgrind_workload() only (--toggle-collect), so
 // process start-up, the dynamic loader and the OpenMP runtime do not enter the count.

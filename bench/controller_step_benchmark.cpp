@@ -1,4 +1,4 @@
-// One controller step (issue 5): begin_step (FSMC's gain scheduler; a no-op for SMC and
+// One controller step: begin_step (FSMC's gain scheduler; a no-op for SMC and
 // STA) followed by one evaluation of the control law, at points of a nominal closed-loop
 // trajectory. One item = one step. (A continuous-mode RK4 step evaluates the law 4 times
 // and begin_step once; a sampled-mode step evaluates each once.)

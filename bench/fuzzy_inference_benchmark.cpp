@@ -1,4 +1,4 @@
-// Fuzzy inference for one FSMC channel (SPEC §4): both outputs λ and k from one (a, b).
+// Fuzzy inference for one FSMC channel (docs/model.md): both outputs λ and k from one (a, b).
 //
 //   BM_ScheduleExact            controllers/fuzzy_scheduler.hpp, exact centroid
 //   BM_ScheduleSampled/points   the sampled reference mode (101 = MATLAB's default, 1001)
@@ -24,7 +24,7 @@ namespace {
 using auvtune::ChannelSchedule;
 using auvtune::Universe;
 
-// SPEC §4 universes; peaks in a plausible tuned configuration (λ peaks deliberately
+// docs/model.md universes; peaks in a plausible tuned configuration (λ peaks deliberately
 // unsorted: the scheduler sorts them).
 const Universe<double> kLambdaUniverse{0.1, 10.0};
 const Universe<double> kKUniverse{0.1, 150.0};
@@ -94,7 +94,7 @@ class FuzzyliteChannel {
     rules->setDisjunction(new fl::Maximum);
     rules->setImplication(new fl::Minimum);
     rules->setActivation(new fl::General);
-    // SPEC §4 rule table, the same antecedents for both outputs.
+    // docs/model.md rule table, the same antecedents for both outputs.
     for (const char* text :
          {"if a is L and b is L then lambda is L and k is L",
           "if a is L and b is M then lambda is L and k is L",

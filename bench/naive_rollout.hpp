@@ -1,5 +1,5 @@
-// The "straightforward scalar implementation" baseline of issue 5: the same equations as
-// plant/ + controllers/ (SPEC §1–§4: 3-DOF model, SMC and STA with the proportional
+// The "straightforward scalar implementation" baseline: the same equations as
+// plant/ + controllers/ (docs/model.md: 3-DOF model, SMC and STA with the proportional
 // surface, RK4 with the law inside the derivative, trapezoid ITAE), written the way a
 // textbook or a first MATLAB-to-C++ port writes them:
 //   - the state and every matrix are Eigen dynamic-size objects (VectorXd, MatrixXd),
@@ -152,7 +152,7 @@ struct Result {
   bool nonfinite = false;
 };
 
-// Nominal scenario (SPEC §2), continuous mode, no disturbance.
+// Nominal scenario (docs/scenario.md), continuous mode, no disturbance.
 inline Result rollout(const Controller& controller, double horizon_s = 40.0, double h = 1e-3) {
   const Model model;
   const Reference ref;

@@ -1,4 +1,4 @@
-// Rollout throughput (issue 5). One item = one RK4 step of one rollout, so items/s reads
+// Rollout throughput. One item = one RK4 step of one rollout, so items/s reads
 // as steps/s; `rollouts_per_s` counts whole rollouts.
 //
 //   BM_RolloutDouble/<ctrl>        one nominal 40 s rollout, double (what simulate() runs)

@@ -1,4 +1,4 @@
-// auvtune compare: the tuner tournament (issue 6) — every (controller, tuner, seed) run on
+// auvtune compare: the tuner tournament — every (controller, tuner, seed) run on
 // the same objective, bounds and budget, then tables, curves, ECDFs, rankings with rank
 // tests, IOHprofiler logs, a slice plot and compare.md, all built from the run files on
 // disk. Layout: compare_plan.hpp; scheduling (processes / MPI ranks): compare_runner.hpp;
@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/cli.hpp"
+#include "experiments/landscape_slice.hpp"
 #include "experiments/compare_plan.hpp"
 #include "reports/compare_report.hpp"
 #include "experiments/compare_runner.hpp"
@@ -24,7 +25,7 @@ namespace {
 // stochastic global CRS2 and deterministic DIRECT-L, three derivative-free local methods
 // from the box centre, and Ceres' trust region on a central-difference gradient. The
 // autodiff (Jet) tuners are left out by default: a gradient rollout with Jet<double, 18>
-// costs ~20 rollouts, and sign() has a zero derivative almost everywhere (SPEC §4); `all`
+// costs ~20 rollouts, and sign() has a zero derivative almost everywhere (docs/model.md); `all`
 // or --tuners adds them.
 const std::vector<std::string> kDefaultTuners = {
     "pso",           "random_search", "nlopt:GN_CRS2_LM",     "nlopt:GN_DIRECT_L",         "nlopt:LN_BOBYQA",
@@ -133,6 +134,7 @@ void run_compare(const CompareOptions& o) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.report_only) append_session(config, started, elapsed, static_cast<int>(pending.size()), execution);
   (void)executed;
+  if (!o.report_only) write_landscape_slices(config, threads);  // an experiment: before the report
   ReportSetup setup;
   setup.execution = execution;
   setup.threads = threads;

@@ -1,4 +1,4 @@
-// auvtune reproduce: the paper's experiment end to end (issue 4; reproduce_run.hpp).
+// auvtune reproduce: the paper's experiment end to end (experiments/reproduce_run.hpp).
 #include <memory>
 
 #include "cli/cli.hpp"

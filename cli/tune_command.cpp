@@ -1,4 +1,4 @@
-// auvtune tune: one tuner on one controller family's objective (SPEC §6).
+// auvtune tune: one tuner on one controller family's objective (docs/tuners.md).
 #include <iostream>
 #include <memory>
 

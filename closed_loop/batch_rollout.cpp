@@ -1,6 +1,6 @@
 #include "closed_loop/batch_rollout.hpp"
 
-#include <exception>
+#include "support/parallel_for.hpp"
 #include <stdexcept>
 
 
@@ -45,26 +45,17 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   std::vector<Indices<double>> out(population.size());
   const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members) : std::vector<Chunk>{};
   const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
-  // Nothing below throws for a checked θ, but an exception must not leave the OpenMP
-  // region (std::terminate): catch per unit and rethrow the lowest-indexed one after.
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(units));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : 1)
-  for (int u = 0; u < units; ++u) {
-    try {
-      if (!has_lanes_path(family)) {
-        out[u] = simulate(family, scenario, population[u]);
-        continue;
-      }
-      const Chunk& c = chunks[u];
-      const double* theta[kBatchLanes];
-      for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
-      family->simulate_lanes(scenario, theta, c.count, c.width, &out[c.begin]);
-    } catch (...) {
-      errors[u] = std::current_exception();
+  // Each unit writes only its own members' results (support/parallel_for.hpp).
+  parallel_for(units, threads, [&](int u) {
+    if (!has_lanes_path(family)) {
+      out[u] = simulate(family, scenario, population[u]);
+      return;
     }
-  }
-  for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
+    const Chunk& c = chunks[u];
+    const double* theta[kBatchLanes];
+    for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
+    family->simulate_lanes(scenario, theta, c.count, c.width, &out[c.begin]);
+  });
   return out;
 }
 

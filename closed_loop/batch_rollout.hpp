@@ -1,4 +1,4 @@
-// A population of rollouts advanced in lockstep across SIMD lanes (issue 5).
+// A population of rollouts advanced in lockstep across SIMD lanes.
 //
 // rollout_lanes<N, Controller> runs up to N closed loops — one θ per lane, the same
 // scenario — through the SAME templates as the scalar rollout (closed_loop/rollout.hpp:

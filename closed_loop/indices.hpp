@@ -1,4 +1,4 @@
-// Performance indices of one rollout (SPEC §3).
+// Performance indices of one rollout (docs/indices.md).
 #pragma once
 
 #include <array>
@@ -19,7 +19,7 @@ struct ChannelIndices {
   S rmse = S(0.0);  // sqrt(mean e²)
 };
 
-// A finite, large objective for rollouts whose state went non-finite (SPEC §3).
+// A finite, large objective for rollouts whose state went non-finite (docs/indices.md).
 inline constexpr double kNonFinitePenalty = 1.0e10;
 
 template <typename S>

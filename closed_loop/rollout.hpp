@@ -1,4 +1,4 @@
-// One closed-loop rollout (SPEC §2–§3): plant + controller integrated by RK4, indices
+// One closed-loop rollout (docs/model.md): plant + controller integrated by RK4, indices
 // accumulated at the samples t_n = n·h, n = 0..N. Written once for every scalar type.
 #pragma once
 
@@ -88,7 +88,7 @@ class ClosedLoop {
   };
 
   // Sample n: the controller's per-step update (FSMC's scheduler), the law, and the
-  // indices' contribution of t_n (SPEC §3).
+  // indices' contribution of t_n (docs/indices.md).
   template <typename Accumulator>
   Sample sample(long n, const State& x, Accumulator* acc) {
     Sample out;
@@ -103,8 +103,8 @@ class ClosedLoop {
     return out;
   }
 
-  // x(t_n) → x(t_n+1) by RK4 (SPEC §2): the law at every stage in continuous mode, τ and
-  // ẋc held from t_n in sampled mode; the disturbance E(t_n) held over the step (SPEC §5).
+  // x(t_n) → x(t_n+1) by RK4 (docs/scenario.md): the law at every stage in continuous mode, τ and
+  // ẋc held from t_n in sampled mode; the disturbance E(t_n) held over the step (docs/model.md).
   State advance(long n, const State& x, const Sample& at_n) const {
     const double h = scenario_.step_s;
     const double t = static_cast<double>(n) * h;
@@ -124,7 +124,7 @@ class ClosedLoop {
     return rk4_step(t, x, k1, h, f);
   }
 
-  // Actuator saturation |τ_i| ≤ τ_max,i where τ_max,i > 0 (SPEC §5, beyond the paper).
+  // Actuator saturation |τ_i| ≤ τ_max,i where τ_max,i > 0 (docs/model.md, beyond the paper).
   Vec3<S> applied(const Vec3<S>& tau) const {
     Vec3<S> out = tau;
     for (int i = 0; i < 3; ++i) {
@@ -140,7 +140,7 @@ class ClosedLoop {
   Ctrl controller_;
 };
 
-// Accumulates the indices of SPEC §3 sample by sample.
+// Accumulates the indices of docs/indices.md sample by sample.
 template <typename S>
 class IndexAccumulator {
  public:

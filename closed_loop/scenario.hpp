@@ -1,4 +1,4 @@
-// The typed, validated description of one closed-loop experiment (SPEC §2, §4, §5).
+// The typed, validated description of one closed-loop experiment (docs/model.md, docs/scenario.md).
 // Built by closed_loop/scenario_file.hpp from scenarios/*.toml; everything below takes this.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace auvtune {
 
-// Controller evaluation inside RK4 (SPEC §2).
+// Controller evaluation inside RK4 (docs/scenario.md).
 enum class ControllerMode {
   kContinuous,  // law evaluated at every RK4 stage, controller integrators in the ODE
   kSampled,     // τ computed at t_n and held over [t_n, t_n+1) (digital controller at 1/h)
@@ -20,7 +20,7 @@ enum class ControllerMode {
 
 
 
-// E(t) = level · n(t), n ~ N(0, I) per step, held over the step (SPEC §5), plus the
+// E(t) = level · n(t), n ~ N(0, I) per step, held over the step (docs/model.md), plus the
 // beyond-the-paper perturbations: constant ocean current, actuator saturation.
 struct Disturbance {
   double level = 0.0;       // N (or N·m for yaw) per unit normal; 0 = nominal scenario

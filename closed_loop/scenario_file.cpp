@@ -46,7 +46,7 @@ const std::vector<Field>& schema() {
     std::vector<Field> f;
     const char* ch[3] = {"x", "y", "psi"};
     f.push_back(text("name", "scenario name (reports)", [](Scenario& s, const std::string& v) { s.name = v; }));
-    // Initial state (SPEC §2).
+    // Initial state (docs/scenario.md).
     for (int i = 0; i < 3; ++i) {
       const std::string unit = i < 2 ? "m" : "rad";
       f.push_back(number(std::string("initial.") + ch[i], "ζ(0) " + std::string(ch[i]) + " (" + unit + ")",
@@ -58,7 +58,7 @@ const std::vector<Field>& schema() {
       f.push_back(number(std::string("initial.") + nu[i], "ν(0) " + std::string(nu[i]) + " (" + unit + ")",
                          [i](Scenario& s, double v) { s.nu0[i] = v; }));
     }
-    // Reference (SPEC §2).
+    // Reference (docs/scenario.md).
     f.push_back(number("reference.x_speed", "x_d = x_speed·t (m/s)", [](Scenario& s, double v) { s.reference.x_speed_mps = v; }));
     f.push_back(number("reference.y_amplitude", "y_d = A sin(ωt): A (m)", [](Scenario& s, double v) { s.reference.y_amplitude_m = v; }));
     f.push_back(number("reference.y_omega", "y_d = A sin(ωt): ω (rad/s)", [](Scenario& s, double v) { s.reference.y_omega_radps = v; }));
@@ -89,7 +89,7 @@ const std::vector<Field>& schema() {
                        [](Scenario& s, double v) { s.plant_mass_scale = v; }));
     f.push_back(number("plant.damping_scale", "model mismatch: simulated damping × this, controller keeps nominal",
                        [](Scenario& s, double v) { s.plant_damping_scale = v; }));
-    // Disturbances (SPEC §5).
+    // Disturbances (docs/model.md).
     f.push_back(number("disturbance.level", "E = level · N(0, I) per step (N, N, N·m); 0 = none",
                        [](Scenario& s, double v) { s.disturbance.level = v; }));
     f.push_back(integer("disturbance.seed", "seed of the disturbance noise", [](Scenario& s, double v) {
@@ -101,7 +101,7 @@ const std::vector<Field>& schema() {
     for (int i = 0; i < 3; ++i)
       f.push_back(number(std::string("actuator.") + tau[i], "actuator saturation |τ| ≤ this (N or N·m); 0 = none",
                          [i](Scenario& s, double v) { s.disturbance.tau_max[i] = v; }));
-    // Controller options (SPEC §4).
+    // Controller options (docs/model.md).
     f.push_back(text("controller.surface", "proportional (s = ė + Λe) | integral (s = ė + Λ∫e, as printed; SMC only)",
                      [](Scenario& s, const std::string& v) {
       if (v == "proportional") s.surface = SurfaceKind::kProportional;
@@ -110,7 +110,7 @@ const std::vector<Field>& schema() {
     }));
     f.push_back(number("controller.boundary_layer", "φ: 0 = sign(s) (paper); > 0 = sat(s/φ), smoothed law for gradient tuners",
                        [](Scenario& s, double v) { s.boundary_layer = v; }));
-    // Fuzzy scheduler (SPEC §4).
+    // Fuzzy scheduler (docs/model.md).
     for (int i = 0; i < 3; ++i) {
       f.push_back(number(std::string("fuzzy.s_range_") + ch[i], "S: a = min(|s|/S, 1)", [i](Scenario& s, double v) { s.fuzzy.s_range[i] = v; }));
       f.push_back(number(std::string("fuzzy.sdot_range_") + ch[i], "Ṡ: b = min(|ṡ|/Ṡ, 1)", [i](Scenario& s, double v) { s.fuzzy.sdot_range[i] = v; }));

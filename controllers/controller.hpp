@@ -41,7 +41,7 @@ struct LawOutput {
   Eigen::Matrix<S, kStates, 1> state_rate;  // ẋc
 };
 
-// Tracking errors e = ζ − ζ_d, ė = ζ̇ − ζ̇_d (SPEC §4); ζ̇ = J(ψ)ν.
+// Tracking errors e = ζ − ζ_d, ė = ζ̇ − ζ̇_d (docs/model.md); ζ̇ = J(ψ)ν.
 template <typename S>
 struct TrackingError {
   Vec3<S> e, e_dot;
@@ -56,7 +56,7 @@ struct TrackingError {
   }
 };
 
-// What every law of SPEC §4 shares at one evaluation point: the surface s and the
+// What every law of docs/model.md shares at one evaluation point: the surface s and the
 // equivalent control w_eq, so that
 //   SMC, FSMC:  w = w_eq − K switch(s)
 //   STA:        w = w_eq − K₁ |s|^½ switch(s) + z.

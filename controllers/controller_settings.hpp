@@ -7,7 +7,7 @@
 
 namespace auvtune {
 
-// Sliding surface of SMC / STA / FSMC (SPEC §4).
+// Sliding surface of SMC / STA / FSMC (docs/model.md).
 enum class SurfaceKind {
   kProportional,  // s = ė + Λe (default: converges)
   kIntegral,      // s = ė + Λ∫e, as printed in the paper (undamped: does not converge)
@@ -15,7 +15,7 @@ enum class SurfaceKind {
 
 enum class CentroidKind { kExact, kSampled };
 
-// Fuzzy gain scheduler settings of the FSMC (SPEC §4).
+// Fuzzy gain scheduler settings of the FSMC (docs/model.md).
 struct FuzzySettings {
   Vec3<double> s_range = Vec3<double>(5.0, 30.0, 2.0);       // S: normalises |s|
   Vec3<double> sdot_range = Vec3<double>(50.0, 300.0, 20.0); // Ṡ: normalises |ṡ|

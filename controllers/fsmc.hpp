@@ -1,4 +1,4 @@
-// Fuzzy sliding-mode controller (SPEC §4): the SMC law (proportional surface) with
+// Fuzzy sliding-mode controller (docs/model.md): the SMC law (proportional surface) with
 // λ_i(t), k_i(t) set per channel by the Mamdani scheduler of controllers/fuzzy_scheduler.hpp,
 // updated once per step at t_n (begin_step) and held over the step.
 //   s_i(t_n) = ė_i + λ_i e_i  with the λ in force (at n = 0: the Med peak of λ_i)

@@ -1,4 +1,4 @@
-// Mamdani fuzzy gain scheduler of the FSMC (SPEC §4, paper Table 1).
+// Mamdani fuzzy gain scheduler of the FSMC (docs/model.md, paper Table 1).
 //
 // Per channel i, two normalised inputs a = min(|s_i|/S_i, 1) and b = min(|ṡ_i|/Ṡ_i, 1)
 // (the caller normalises) are mapped to the sliding-mode gains λ_i and k_i:
@@ -12,7 +12,7 @@
 //           Low = tri(lo, c_L, c_M), Med = tri(c_L, c_M, c_H), High = tri(c_M, c_H, hi)
 //   no rule fires → the universe midpoint.
 //
-// The centroid is computed exactly (SPEC §4: "the aggregated set is piecewise linear, not
+// The centroid is computed exactly (docs/model.md: "the aggregated set is piecewise linear, not
 // sampled"); a sampled centroid (n points over the universe including both ends, MATLAB's
 // way, n = 101 by default) is kept as a reference mode for tests and benchmarks.
 //
@@ -124,7 +124,7 @@ inline S ramp_moment_(const S& c, const S& x) {
 
 }  // namespace fuzzy_detail
 
-// SPEC §4 output universe of one output variable (λ ∈ [0.1, 10], k ∈ [0.1, 150]).
+// docs/model.md output universe of one output variable (λ ∈ [0.1, 10], k ∈ [0.1, 150]).
 template <typename Scalar>
 struct Universe {
   Scalar lo;
@@ -132,7 +132,7 @@ struct Universe {
 };
 
 // Aggregated firing strength per consequent term: the max over the rules whose
-// consequent is that term (SPEC §4 rule table, AND = min). Each is in [0, 1].
+// consequent is that term (docs/model.md rule table, AND = min). Each is in [0, 1].
 template <typename Scalar>
 struct FiringStrengths {
   Scalar low;
@@ -140,8 +140,8 @@ struct FiringStrengths {
   Scalar high;
 };
 
-// Input fuzzification and rule evaluation (SPEC §4). a and b are the normalised inputs;
-// they are clamped to [0, 1] (SPEC defines them as min(·, 1) of a non-negative ratio). For
+// Input fuzzification and rule evaluation (docs/model.md). a and b are the normalised inputs;
+// they are clamped to [0, 1] (docs/model.md defines them as min(·, 1) of a non-negative ratio). For
 // x ∈ [0, 1] the input terms are Low = max(0, 1−2x), Med = min(2x, 2−2x),
 // High = max(0, 2x−1), identical to tri(0,0,½), tri(0,½,1), tri(½,1,1).
 template <typename Scalar>
@@ -226,7 +226,7 @@ inline std::array<Scalar, 3> prepare_peaks(const std::array<Scalar, 3>& peaks, c
 }
 
 // Exact centroid from precomputed segment moments and prepared (clamped, sorted) peaks.
-// Zero total area → universe midpoint (SPEC §4).
+// Zero total area → universe midpoint (docs/model.md).
 template <typename Scalar>
 inline Scalar centroid_from_prepared(const SegmentMoments<Scalar>& m, const std::array<Scalar, 3>& sorted_peaks,
                                      const Scalar& lo, const Scalar& hi) {
@@ -241,7 +241,7 @@ inline Scalar centroid_from_prepared(const SegmentMoments<Scalar>& m, const std:
   const auto fired = Scalar(0) < area;
   // ceres::Jet divides by multiplying with the reciprocal; doing the same here keeps the
   // double and the Jet rollouts bit-identical (a 1-ulp difference is amplified by the
-  // chattering band, SPEC §3).
+  // chattering band, docs/indices.md).
   return select(fired, moment * (Scalar(1) / area), (lo + hi) * Scalar(0.5));
 }
 
@@ -260,7 +260,7 @@ inline Scalar centroid_exact(const std::array<Scalar, 3>& peaks, const Scalar& l
   return centroid_from_moments(segment_moments(w), peaks, lo, hi);
 }
 
-// Reference mode (SPEC §4): n_points evenly spaced samples over [lo, hi] including both
+// Reference mode (docs/model.md): n_points evenly spaced samples over [lo, hi] including both
 // ends, centroid = Σ y μ(y) / Σ μ(y) (MATLAB's defuzz over a 101-point grid by default).
 // Memberships use the point convention of tri_ (1 at a peak even on a vertical side).
 // Same peak handling as centroid_from_moments; n_points < 2 behaves as 2.
@@ -307,7 +307,7 @@ inline ChannelSchedule<Scalar> schedule_prepared(const Scalar& a, const Scalar& 
           centroid_from_prepared(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
 }
 
-// SPEC §4 per-channel scheduler: one firing (same antecedents) feeds both outputs.
+// docs/model.md per-channel scheduler: one firing (same antecedents) feeds both outputs.
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule(const Scalar& a, const Scalar& b,
                                         const std::array<Scalar, 3>& lambda_peaks,

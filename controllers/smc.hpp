@@ -1,4 +1,4 @@
-// Classical sliding-mode controller (paper eq. 14, SPEC §4).
+// Classical sliding-mode controller (paper eq. 14, docs/model.md).
 //   proportional surface (default): s = ė + Λe,   w = −f + ζ̈_d − Λė − K sign(s)
 //   integral surface (as printed):  s = ė + Λ∫e,  w = −f + ζ̈_d − Λe − K sign(s)
 //   τ = β⁻¹ w = M Jᵀ w.

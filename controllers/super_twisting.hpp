@@ -1,4 +1,4 @@
-// Super-twisting sliding-mode controller (SPEC §4).
+// Super-twisting sliding-mode controller (docs/model.md).
 //   s = ė + Λe
 //   w = −f + ζ̈_d − Λė − K₁ |s|^½ sign(s) + z,   ż = −K₂ sign(s),  z(0) = 0
 //   τ = β⁻¹ w.

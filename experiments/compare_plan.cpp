@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "support/atomic_file.hpp"
+#include "support/csv.hpp"
 #include "experiments/tuning_run.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
@@ -69,36 +70,15 @@ std::string best_so_far_csv(const std::vector<int>& eval, const std::vector<doub
   return os.str();
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream is(line);
-  while (std::getline(is, cell, ',')) out.push_back(cell);
-  return out;
-}
-
-double parse_number(const std::string& s) {
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
-  return std::stod(s);
-}
-
 // Reads the first four columns (eval, wall_time_s, value, best_so_far) of a trace.csv or
 // best_so_far.csv.
 void read_progress(const std::filesystem::path& path, RunRecord* r) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> c = split_csv_line(line);
-    if (c.size() < 4) throw std::runtime_error("malformed line in " + path.string() + ": " + line);
-    r->eval.push_back(std::stoi(c[0]));
-    r->time_s.push_back(parse_number(c[1]));
-    r->value.push_back(parse_number(c[2]));
-    r->best.push_back(parse_number(c[3]));
+  const CsvTable t = CsvTable::read(path);
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    r->eval.push_back(static_cast<int>(t.number(row, "eval")));
+    r->time_s.push_back(t.number(row, "wall_time_s"));
+    r->value.push_back(t.number(row, "value"));
+    r->best.push_back(t.number(row, "best_so_far"));
   }
 }
 

@@ -1,4 +1,4 @@
-// The tuner tournament's plan and its on-disk state (`auvtune compare`, issue 6).
+// The tuner tournament's plan and its on-disk state (`auvtune compare`).
 //
 // Layout of DIR (every file is written atomically, each run as it completes):
 //   DIR/runs/<controller>/<tuner_dir>/seed-<k>/   one run: summary.json + trace.csv +

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "support/atomic_file.hpp"
+#include "support/parallel_for.hpp"
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
 #include "experiments/progress_line.hpp"
@@ -77,7 +78,7 @@ const double kPaperImprovement[3][5][3] = {
 };
 const char* kBaselineColumns[3] = {"SMC", "SMC-PSO", "STA-PSO"};
 
-const double kStepStudy_s[4] = {1e-3, 5e-4, 1e-4, 1e-5};  // SPEC §7, observed property
+const double kStepStudy_s[4] = {1e-3, 5e-4, 1e-4, 1e-5};  // docs/paper_discrepancies.md, observed property
 
 // Progress and stage messages on a terminal only.
 class Log {
@@ -101,22 +102,6 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// An OpenMP loop whose result does not depend on the thread count (each job writes its
-// own slot) and that lets no exception escape the parallel region.
-void parallel_for(int n, int threads, const std::function<void(int)>& job) {
-  std::vector<std::string> errors(n);
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int i = 0; i < n; ++i) {
-    try {
-      job(i);
-    } catch (const std::exception& e) {
-      errors[i] = e.what();
-      if (errors[i].empty()) errors[i] = "unknown error";
-    }
-  }
-  for (const auto& e : errors)
-    if (!e.empty()) throw std::runtime_error(e);
-}
 
 json vec3(const Vec3<double>& v) { return json::array({v[0], v[1], v[2]}); }
 
@@ -460,7 +445,7 @@ void run_study(const ReproduceOptions& o, json* run_info) {
     w.write(out / "improvements.csv");
   }
 
-  // 5a. The 20 s horizon (SPEC §7.1).
+  // 5a. The 20 s horizon (docs/paper_discrepancies.md (D9)).
   {
     Stopwatch sw;
     log.stage("20 s horizon comparison");
@@ -484,7 +469,7 @@ void run_study(const ReproduceOptions& o, json* run_info) {
     stages["horizon_20s"] = sw.seconds();
   }
 
-  // 5b. Step refinement (SPEC §7, observed property): every set at h = 1e-3 … 1e-5 s.
+  // 5b. Step refinement (docs/paper_discrepancies.md, observed property): every set at h = 1e-3 … 1e-5 s.
   {
     Stopwatch sw;
     log.stage("step-refinement study (h = 1e-3 ... 1e-5 s)");
@@ -520,7 +505,7 @@ void run_study(const ReproduceOptions& o, json* run_info) {
     stages["step_refinement"] = sw.seconds();
   }
 
-  // SPEC §7.6: the printed integral surface with the Table 3 SMC gains.
+  // docs/paper_discrepancies.md (D4): the printed integral surface with the Table 3 SMC gains.
   {
     CsvWriter w(concat({"surface", "itae_sum", "final_abs_error_x_m", "final_abs_error_y_m", "final_abs_error_psi_rad",
                         "mean_abs_error_y_last_quarter_m"},

@@ -1,4 +1,4 @@
-// `auvtune reproduce`: the paper's experiment end to end (issue 4). Two stages, so the
+// `auvtune reproduce`: the paper's experiment end to end. Two stages, so the
 // report can always be rebuilt from the files alone (ARCHITECTURE.md):
 //   1. run_reproduction() computes and writes data — parameter sets (JSON), PSO runs
 //      (summary.json + trace.csv), Table 4 rebuilt, the improvement table, the 20 s and
@@ -54,7 +54,7 @@ struct ReproductionSet {
 };
 const std::vector<ReproductionSet>& reproduction_sets();
 
-// The robustness study's disturbance levels d1..d6 (SPEC §5), N or N·m per unit normal.
+// The robustness study's disturbance levels d1..d6 (docs/model.md), N or N·m per unit normal.
 const std::vector<double>& robustness_levels();
 
 // Runs stage 1 (unless report_only) and stage 2. Returns the process exit code (0).

@@ -107,7 +107,7 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
   j["best_cost"] = s.best_cost;
   j["initial_cost"] = s.initial_cost;
   j["evaluations_used"] = s.evaluations_used;
-  // Rollouts whose state went non-finite score exactly the penalty (SPEC §3): count them.
+  // Rollouts whose state went non-finite score exactly the penalty (docs/indices.md): count them.
   int nonfinite = 0;
   for (const tuners::TraceRow& row : s.trace) nonfinite += row.value == kNonFinitePenalty ? 1 : 0;
   j["nonfinite_rollouts"] = nonfinite;

@@ -29,7 +29,7 @@ struct TuningRequest {
   std::uint64_t seed = 1;
   int threads = 1;
   bool validate = true;
-  // φ of the smoothed switching law used only for gradients (0: exact law; SPEC §4).
+  // φ of the smoothed switching law used only for gradients (0: exact law; docs/model.md).
   double gradient_boundary_layer = 0.0;
   std::vector<BoundOverride> bounds;  // on top of the paper's bounds
 };

@@ -1,4 +1,4 @@
-// O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one nominal closed-loop rollout (SPEC §3), for one
+// O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one nominal closed-loop rollout (docs/indices.md), for one
 // controller family, as the generic tuners::Objective every tuner minimises.
 #pragma once
 
@@ -11,10 +11,10 @@ namespace auvtune {
 
 struct AuvObjectiveOptions {
   // Boundary layer φ of the smoothed switching law used ONLY for the gradient of
-  // evaluate_with_gradient (SPEC §4; 0 = differentiate the exact law, whose sign() has a
+  // evaluate_with_gradient (docs/model.md; 0 = differentiate the exact law, whose sign() has a
   // zero derivative almost everywhere). The value returned is always the exact O(θ).
   double gradient_boundary_layer = 0.0;
-  // Initial-state perturbations of the validated cost (SPEC §3): each of x(0), y(0), ψ(0)
+  // Initial-state perturbations of the validated cost (docs/indices.md): each of x(0), y(0), ψ(0)
   // shifted by ±1e-9 and ±1e-6 (m or rad), plus the unperturbed rollout: 13 values.
   std::vector<double> validation_deltas = {-1e-6, -1e-9, 1e-9, 1e-6};
 };

@@ -1,4 +1,4 @@
-// 3-DOF AUV in the horizontal plane (SPEC §1), written once for every scalar type.
+// 3-DOF AUV in the horizontal plane (docs/model.md), written once for every scalar type.
 //   ζ̇ = J(ψ) ν,   M ν̇ = −C(ν) ν − D(ν) ν + τ + E(t)
 // ζ = [x, y, ψ] earth frame (m, m, rad); ν = [u, v, r] body frame (m/s, m/s, rad/s);
 // τ = [surge N, sway N, yaw N·m] body frame.
@@ -56,14 +56,14 @@ class AuvModel {
   double m_v() const { return m_v_; }
   double m_r() const { return m_r_; }
 
-  // ζ̇ = J(ψ) ν (SPEC §1), given sin ψ and cos ψ.
+  // ζ̇ = J(ψ) ν (docs/model.md), given sin ψ and cos ψ.
   template <typename S>
   static Vec3<S> pose_rate(const S& sin_psi, const S& cos_psi, const Vec3<S>& nu_body) {
     return Vec3<S>(cos_psi * nu_body[0] - sin_psi * nu_body[1],
                    sin_psi * nu_body[0] + cos_psi * nu_body[1], nu_body[2]);
   }
 
-  // M⁻¹(−C(ν)ν − D(ν)ν): body acceleration without forces (SPEC §1), with
+  // M⁻¹(−C(ν)ν − D(ν)ν): body acceleration without forces (docs/model.md), with
   // C(ν)ν = [−m_v v r, m_u u r, m_v v u − m_u u v] and
   // D(ν) = diag(−X_u − X_|u|u|u|, −Y_v − Y_|v|v|v|, −N_r − N_|r|r|r|).
   template <typename S>
@@ -91,7 +91,7 @@ class AuvModel {
     return a;
   }
 
-  // Tracking form ζ̈ = f(ζ, ν) + β(ψ) τ (SPEC §1): f = J̇ν + J M⁻¹(−Cν − Dν),
+  // Tracking form ζ̈ = f(ζ, ν) + β(ψ) τ (docs/model.md): f = J̇ν + J M⁻¹(−Cν − Dν),
   // J̇ = r·dJ/dψ, so J̇ν = r·[−sψ u − cψ v, cψ u − sψ v, 0].
   template <typename S>
   Vec3<S> tracking_drift(const S& sin_psi, const S& cos_psi, const Vec3<S>& nu_body) const {
@@ -103,7 +103,7 @@ class AuvModel {
                    r * (cos_psi * u - sin_psi * v) + (sin_psi * a[0] + cos_psi * a[1]), a[2]);
   }
 
-  // τ = β⁻¹ w = M Jᵀ(ψ) w (SPEC §1): the body force that produces earth-frame
+  // τ = β⁻¹ w = M Jᵀ(ψ) w (docs/model.md): the body force that produces earth-frame
   // acceleration w on top of the drift.
   template <typename S>
   Vec3<S> inverse_input_map(const S& sin_psi, const S& cos_psi, const Vec3<S>& w_earth) const {

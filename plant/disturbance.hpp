@@ -1,4 +1,4 @@
-// Per-step disturbance noise n(t_n) ~ N(0, I₃), held over the step (SPEC §5).
+// Per-step disturbance noise n(t_n) ~ N(0, I₃), held over the step (docs/model.md).
 // Counter-based: n depends only on (seed, step, channel), so any rollout — scalar or
 // batched, any thread — sees the same noise without sharing generator state.
 #pragma once

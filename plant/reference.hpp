@@ -7,7 +7,7 @@
 
 namespace auvtune {
 
-// ζ_d(t) = [v_x t, A sin(ω t), ψ_d] (SPEC §2) and its first two derivatives.
+// ζ_d(t) = [v_x t, A sin(ω t), ψ_d] (docs/scenario.md) and its first two derivatives.
 struct Reference {
   double x_speed_mps = 2.0;
   double y_amplitude_m = 3.0;

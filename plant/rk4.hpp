@@ -1,4 +1,4 @@
-// Classical fixed-step Runge–Kutta 4 (SPEC §2), generic over the state type.
+// Classical fixed-step Runge–Kutta 4 (docs/scenario.md), generic over the state type.
 #pragma once
 
 namespace auvtune {

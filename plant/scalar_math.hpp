@@ -1,6 +1,6 @@
 // Elementary functions shared by every scalar type the plant and controllers run on:
 // double (simulate, tuners), ceres::Jet (gradients) and the SIMD lane pack of the batched
-// rollout. The objective is rugged (SPEC §3: a 1e-16 change in ψ(0) moves ITAE by 2 %), so
+// rollout. The objective is rugged (docs/indices.md: a 1e-16 change in ψ(0) moves ITAE by 2 %), so
 // the scalar and batched rollouts must produce the same bits. That is why sin/cos are
 // implemented here once, with +, −, × only (no libm call whose vector and scalar versions
 // could round differently), and why the build disables FMA contraction.
@@ -107,7 +107,7 @@ inline S select(bool c, const S& a, const S& b) {
   return c ? a : b;
 }
 
-// sign with sign(0) = 0 (SPEC §2); derivative zero for Jets.
+// sign with sign(0) = 0 (docs/scenario.md); derivative zero for Jets.
 template <typename S>
 inline S sign(const S& x) {
   return select(x > S(0.0), S(1.0), select(x < S(0.0), S(-1.0), S(0.0)));

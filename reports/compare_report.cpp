@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -13,7 +14,8 @@
 #include "support/atomic_file.hpp"
 #include "reports/compare_stats.hpp"
 #include "reports/gnuplot.hpp"
-#include "objectives/auv_objective.hpp"
+#include "experiments/landscape_slice.hpp"
+#include "support/csv.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
 
@@ -23,8 +25,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSignificance = 0.05;
-constexpr int kSlicePoints = 41;         // per parameter
-constexpr double kSliceHalfWidth = 0.01; // ±1 %
 
 using tuners::format_double;
 
@@ -174,7 +174,7 @@ class ControllerReport {
     write_curves();
     write_ecdf();
     write_ranking();
-    write_slice();
+    read_slice();
     write_ioh();
     if (setup_.plots) plot();
   }
@@ -310,7 +310,7 @@ class ControllerReport {
     write_file_atomically(table("summary"), os.str());
     write_file_atomically(wall("summary"), ws.str());
     md_ << "\nFound = best O(θ) the tuner saw; validated = mean of O over the 13 perturbed initial "
-           "states of SPEC §3 at that θ, ± its standard deviation (the spread; median over runs). "
+           "states of docs/indices.md at that θ, ± its standard deviation (the spread; median over runs). "
            "Targets (success = runs reaching it / runs; evals = median evaluations to reach it over the "
            "successful runs; ERT and wall seconds to each target are in the CSVs; wall s = median wall seconds of "
            "a run, single-threaded, on a shared machine):";
@@ -548,53 +548,31 @@ class ControllerReport {
     md_ << '\n';
   }
 
-  // The objective along each parameter around the winner's best θ (its run with the lowest
-  // validated cost): θ_i (1 + δ), δ ∈ [−1 %, +1 %] in 41 steps (θ_i = 0: θ_i + δ (ub − lb)).
-  // Not clamped to the bounds: this shows the landscape, not a tuner's search space.
-  void write_slice() {
+  // The objective along each parameter around the tournament's best θ: the table that
+  // experiments/landscape_slice.hpp wrote (this report only reads it).
+  void read_slice() {
     slice_ok_ = false;
-    std::ostringstream os;
-    os << "parameter,index,rel_offset,theta,cost,cost_rel_change\n";
-    if (winner_ < 0) {
-      write_file_atomically(table("slice"), os.str());
-      return;
-    }
-    const RunRecord* best = nullptr;
-    for (const RunRecord* r : tuners_[winner_].ok())
-      if (!best || r->validated_mean < best->validated_mean) best = r;
-    const AuvObjective objective(family_, config_.scenario);
-    const std::vector<std::string> names = objective.names();
-    const tuners::Bounds b = objective.bounds();
-    Eigen::VectorXd theta(static_cast<Eigen::Index>(best->best_theta.size()));
-    for (Eigen::Index i = 0; i < theta.size(); ++i) theta[i] = best->best_theta[static_cast<size_t>(i)];
-    std::vector<Eigen::VectorXd> population{theta};
-    for (Eigen::Index i = 0; i < theta.size(); ++i)
-      for (int j = 0; j < kSlicePoints; ++j) {
-        const double delta = -kSliceHalfWidth + 2 * kSliceHalfWidth * j / (kSlicePoints - 1);
-        Eigen::VectorXd p = theta;
-        p[i] = theta[i] != 0 ? theta[i] * (1 + delta) : theta[i] + delta * (b.upper[i] - b.lower[i]);
-        population.push_back(p);
-      }
-    std::vector<double> values;
-    objective.evaluate_batch(population, &values, setup_.threads);
-    const double c0 = values[0];
-    slice_centre_ = c0;
-    slice_theta_from_ = tuners_[winner_].name + " seed " + std::to_string(best->spec.seed);
     slice_range_.clear();
-    size_t k = 1;
-    for (Eigen::Index i = 0; i < theta.size(); ++i) {
-      double lo = kInf, hi = -kInf;
-      for (int j = 0; j < kSlicePoints; ++j, ++k) {
-        const double delta = -kSliceHalfWidth + 2 * kSliceHalfWidth * j / (kSlicePoints - 1);
-        os << names[static_cast<size_t>(i)] << ',' << i << ',' << cell(delta) << ',' << cell(population[k][i]) << ','
-           << cell(values[k]) << ',' << cell(values[k] / c0 - 1) << '\n';
-        lo = std::min(lo, values[k]);
-        hi = std::max(hi, values[k]);
-      }
-      slice_range_.push_back({names[static_cast<size_t>(i)], lo, hi});
+    const std::filesystem::path csv = table("slice");
+    if (!std::filesystem::exists(csv)) return;
+    const CsvTable t = CsvTable::read(csv);
+    const std::filesystem::path meta = config_.out_dir / "tables" / ("slice_" + name_ + ".json");
+    slice_theta_from_ = "best validated run";
+    slice_centre_ = std::nan("");
+    if (std::filesystem::exists(meta)) {
+      const nlohmann::json j = nlohmann::json::parse(read_file(meta));
+      slice_theta_from_ = j.at("from").get<std::string>();
+      slice_centre_ = j.at("centre_cost").get<double>();
     }
-    write_file_atomically(table("slice"), os.str());
-    slice_ok_ = true;
+    for (std::size_t r = 0; r < t.size(); ++r) {
+      const std::string& name = t.cell(r, "parameter");
+      const double cost = t.number(r, "cost");
+      if (std::isnan(slice_centre_) && t.number(r, "rel_offset") == 0.0) slice_centre_ = cost;
+      if (slice_range_.empty() || slice_range_.back().name != name) slice_range_.push_back({name, kInf, -kInf});
+      slice_range_.back().lo = std::min(slice_range_.back().lo, cost);
+      slice_range_.back().hi = std::max(slice_range_.back().hi, cost);
+    }
+    slice_ok_ = !slice_range_.empty();
   }
 
   // IOHprofiler format (IOHanalyzer's "Supported Data Format"): per tuner a folder with
@@ -686,7 +664,7 @@ class ControllerReport {
           << slice_range_[i].name << "'";
       render_png(plots / ("slice_" + name_ + ".png"),
                  "set termoption noenhanced\nset grid\nset key outside right top\nset datafile missing ''\n"
-                 "set title '" + title + ": O along each parameter around the winning theta (" + slice_theta_from_ +
+                 "set title '" + title + ": O along each parameter around the best theta (" + slice_theta_from_ +
                      ")'\nset xlabel 'parameter change (%)'\nset ylabel 'change of O (%)'\n" + p.str(),
                  1000, 600);
     }
@@ -699,7 +677,7 @@ class ControllerReport {
        << "![ECDF](plots/ecdf_" << name_ << ".png)\n\n";
     if (slice_ok_) {
       md << "![slice](plots/slice_" << name_ << ".png)\n\n"
-         << "**Ruggedness.** O at the winner's θ (" << slice_theta_from_ << ") = " << fmt(slice_centre_, 6)
+         << "**Ruggedness.** O at the best validated θ (" << slice_theta_from_ << ") = " << fmt(slice_centre_, 6)
          << ". Range of O over ±1 % of each parameter (" << kSlicePoints << " points each, `tables/slice_" << name_
          << ".csv`):";
       for (const auto& r : slice_range_)
@@ -739,24 +717,16 @@ struct SessionTotals {
 
 SessionTotals read_sessions(const CompareConfig& config) {
   SessionTotals t;
-  std::ifstream in(config.out_dir / "wall" / "sessions.csv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::istringstream is(line);
-    std::string started, elapsed, runs, execution;
-    std::getline(is, started, ',');
-    std::getline(is, elapsed, ',');
-    std::getline(is, runs, ',');
-    std::getline(is, execution);
-    try {
-      t.elapsed_s += std::stod(elapsed);
-    } catch (const std::exception&) {
-      continue;
-    }
+  const std::filesystem::path path = config.out_dir / "wall" / "sessions.csv";
+  if (!std::filesystem::exists(path)) return t;
+  const CsvTable table = CsvTable::read(path, /*last_column_keeps_commas=*/true);
+  for (std::size_t r = 0; r < table.size(); ++r) {
+    const double elapsed = table.number(r, table.header().at(1));
+    if (std::isnan(elapsed)) continue;
+    t.elapsed_s += elapsed;
     ++t.sessions;
-    t.lines += "| " + started + " | " + fmt(std::stod(elapsed), 5) + " | " + runs + " | " + execution + " |\n";
+    t.lines += "| " + table.cell(r, table.header().at(0)) + " | " + fmt(elapsed, 5) + " | " +
+               table.cell(r, table.header().at(2)) + " | " + table.cell(r, table.header().at(3)) + " |\n";
   }
   return t;
 }
@@ -790,7 +760,7 @@ int build_report(const CompareConfig& config, const ReportSetup& setup) {
   md << "- Controllers: ";
   for (size_t i = 0; i < config.controllers.size(); ++i)
     md << (i ? ", " : "") << family_name(config.controllers[i]);
-  md << "; objective O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one rollout (SPEC §3), the paper's bounds (SPEC §6).\n";
+  md << "; objective O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one rollout (docs/indices.md), the paper's bounds (docs/tuners.md).\n";
   md << "- Scenario: `" << config.scenario.name << "`" << (config.scenario_file.empty() ? " (built-in)" : " from " + config.scenario_file)
      << ", step " << format_double(config.scenario.step_s) << " s, horizon " << format_double(config.scenario.horizon_s)
      << " s, mode " << (config.scenario.mode == ControllerMode::kContinuous ? "continuous" : "sampled");
@@ -813,7 +783,7 @@ int build_report(const CompareConfig& config, const ReportSetup& setup) {
     md << "\n- Not in this tournament: " << left_out
        << ". A gradient evaluation (ceres::Jet forward-mode autodiff through the whole rollout) costs about "
           "20 rollouts, counts as one evaluation of the budget, and differentiates sign(), whose derivative is "
-          "zero almost everywhere (SPEC §4): `--tuners all` runs them.";
+          "zero almost everywhere (docs/model.md): `--tuners all` runs them.";
   md << "\n- Every run: one thread, its own directory `runs/<controller>/<tuner>/seed-<k>/`; runs on disk: " << loaded
      << " of " << planned << ".\n- Execution: " << setup.execution << ".\n";
   double run_wall = 0;
@@ -830,7 +800,7 @@ int build_report(const CompareConfig& config, const ReportSetup& setup) {
         "only. Everything in `tables/` and `ioh/` depends only on the runs' results and is byte-identical "
         "however the runs were scheduled or resumed.\n\n";
   md << "Honest verdicts: each run's best θ is re-evaluated under 12 tiny initial-state perturbations "
-        "(x(0), y(0), ψ(0) ± 1e-9, ± 1e-6) plus the unperturbed rollout (SPEC §3); the verdicts use "
+        "(x(0), y(0), ψ(0) ± 1e-9, ± 1e-6) plus the unperturbed rollout (docs/indices.md); the verdicts use "
         "this validated cost, a two-sided rank test over seeds (p < 0.05), and never call a difference "
         "smaller than the validated spread (standard deviation over the 13 values) a win.\n\n";
   for (size_t i = 0; i < reports.size(); ++i) {

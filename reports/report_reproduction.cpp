@@ -466,7 +466,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
        << fmt("%.1f s", run["tuning_wall_time_s"]["sta"].get<double>()) << ", fsmc "
        << fmt("%.1f s", run["tuning_wall_time_s"]["fsmc"].get<double>()) << ".\n";
   }
-  md << "- PSO (SPEC §6, as the paper): swarm 50, inertia 0.72, c1 = c2 = 1.5, velocity clamp ±0.2 (ub − lb), seed "
+  md << "- PSO (docs/tuners.md, as the paper): swarm 50, inertia 0.72, c1 = c2 = 1.5, velocity clamp ±0.2 (ub − lb), seed "
      << run["seed"].get<std::uint64_t>() << ", budget " << budget << " evaluations per controller, the paper's bounds.\n";
   md << "- Scenario: h = " << fmt("%g", h) << " s, T = " << fmt("%g", T) << " s, mode "
      << run["scenario"]["mode"].get<std::string>() << ", surface " << run["scenario"]["surface"].get<std::string>()
@@ -541,7 +541,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   md << "## 1. Verdict: do the paper's claims hold here?\n\n";
   md << "ITAE sums O = ITAE_x + ITAE_y + ITAE_ψ (the PSO objective) over " << fmt("%g", T)
      << " s; validated = mean ± std of O under 12 tiny initial-state perturbations plus the nominal run "
-        "(SPEC §3):\n\n";
+        "(docs/indices.md):\n\n";
   md << "| parameter set | O (ours) | validated O | paper Table 4 O |\n|---|---:|---:|---:|\n";
   for (const auto& id : kAll)
     md << "| " << d.set(id).label << " | " << f4(d.set_num(id, "itae_sum")) << " | "
@@ -671,7 +671,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
                         "20 s (§8 item 1) |\n";
   md << "| disturbance | E = d · n(t), n ~ N(0, I₃) drawn per step and held, seeds 1…"
      << run["robustness"]["seeds"].get<int>() << " | the paper names only d4 = 60 · randn; d1…d6 = 10, 20, 40, 60, 80, "
-        "100 are our choice (SPEC §5) |\n";
+        "100 are our choice (docs/model.md) |\n";
   md << "| SMC-PSO / STA-PSO bounds | as printed (paper/bounds.csv) | the paper's own results lie outside them (§8 "
         "item 3) |\n\n";
 
@@ -758,7 +758,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
 
   // ---- PSO runs
   md << "## 6. PSO runs: found cost vs validated cost (Fig. 5)\n\n";
-  md << "The objective is rugged (SPEC §3): a found optimum can be a lucky point of the chattering band. "
+  md << "The objective is rugged (docs/indices.md): a found optimum can be a lucky point of the chattering band. "
         "\"found\" = best evaluated O; \"re-simulated\" = O of `simulate --params params/<set>.json` (must be equal); "
         "validated = 13 re-evaluations with x(0), y(0), ψ(0) shifted by ±1e-9 and ±1e-6.\n\n";
   md << "| run | evaluations | termination | wall time | initial-swarm best | found O | re-simulated O | validated mean ± "
@@ -826,7 +826,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   md << "\n" << fig("fig14_robustness") << fig("fig14_xy_noise") << fig("fig14_ey_noise");
 
   // ---- Inconsistencies
-  md << "## 8. The paper's inconsistencies (SPEC §7), with our numbers\n\n";
+  md << "## 8. The paper's inconsistencies (docs/paper_discrepancies.md), with our numbers\n\n";
   // 1
   {
     double lo = INFINITY, hi = -INFINITY;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the Google Benchmark binaries (issue 5) and writes results/bench/<name>.json
+# Runs the Google Benchmark binaries and writes results/bench/<name>.json
 # (every repetition; the console shows the aggregates) plus results/bench/summary.md, the
 # table of ratios computed by scripts/bench_summary.py.
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Ratios of issue 5 from the Google Benchmark JSON files of one scripts/bench.sh run.
+"""Benchmark ratios from the Google Benchmark JSON files of one scripts/bench.sh run.
 
 Usage: bench_summary.py RESULTS_DIR [--out SUMMARY.md]
 
@@ -101,7 +101,7 @@ def main(argv):
          ">= 50", lambda r: r >= 50),
     ]
     lines = []
-    lines.append("# Benchmark summary (issue 5)")
+    lines.append("# Benchmark summary")
     lines.append("")
     host = ctx.get("host_name", "?")
     cpus = ctx.get("num_cpus", "?")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Deterministic performance regression check (issue 5; runs in CI as the ctest test
+# Deterministic performance regression check (runs in CI as the ctest test
 # callgrind_regression): counts the instructions (Ir) that bench/callgrind_rollout.cpp
 # executes inside callgrind_workload() under valgrind's callgrind tool, and compares them
 # with the committed baseline results/bench/callgrind_baseline.txt.

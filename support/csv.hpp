@@ -19,7 +19,10 @@ namespace auvtune {
 
 class CsvTable {
  public:
-  static CsvTable parse(const std::string& text, const std::string& what = "csv") {
+  // With `last_column_keeps_commas`, the last column takes the rest of each line (for a
+  // free-text last column such as sessions.csv's execution note).
+  static CsvTable parse(const std::string& text, const std::string& what = "csv",
+                        bool last_column_keeps_commas = false) {
     CsvTable t;
     t.what_ = what;
     std::stringstream in(text);
@@ -29,6 +32,13 @@ class CsvTable {
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (line.empty() || line[0] == '#') continue;  // comment lines (the paper's CSVs)
       std::vector<std::string> cells = split(line);
+      if (!header && last_column_keeps_commas && cells.size() > t.header_.size() && !t.header_.empty()) {
+        const std::size_t last = t.header_.size() - 1;
+        std::string rest = cells[last];
+        for (std::size_t i = last + 1; i < cells.size(); ++i) rest += "," + cells[i];
+        cells.resize(last);
+        cells.push_back(rest);
+      }
       if (header) {
         for (std::size_t i = 0; i < cells.size(); ++i) t.columns_[cells[i]] = i;
         t.header_ = std::move(cells);
@@ -42,12 +52,13 @@ class CsvTable {
     }
     return t;
   }
-  static CsvTable read(const std::filesystem::path& path) {
+  static CsvTable read(const std::filesystem::path& path, bool last_column_keeps_commas = false) {
     if (!std::filesystem::exists(path)) throw std::runtime_error("missing file " + path.string());
-    return parse(read_file(path), path.string());
+    return parse(read_file(path), path.string(), last_column_keeps_commas);
   }
 
   std::size_t size() const { return rows_.size(); }
+  const std::vector<std::string>& header() const { return header_; }
   bool has(const std::string& column) const { return columns_.count(column) != 0; }
   const std::string& cell(std::size_t row, const std::string& column) const {
     auto it = columns_.find(column);

@@ -1,4 +1,4 @@
-// Ceres Solver as a tuner (SPEC §6): the four variants on analytic functions, bounds,
+// Ceres Solver as a tuner (docs/tuners.md): the four variants on analytic functions, bounds,
 // budget, the exception barrier, and the O ≥ c assumption of the trust region.
 #include "tuners/ceres_tuner.hpp"
 

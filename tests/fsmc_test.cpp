@@ -1,4 +1,4 @@
-// FSMC (SPEC §4): gains scheduled once per step inside the universes, centroid modes,
+// FSMC (docs/model.md): gains scheduled once per step inside the universes, centroid modes,
 // Jet = double, and a tracking sanity check.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Tests of the FSMC Mamdani gain scheduler (SPEC §4), controllers/fuzzy_scheduler.hpp.
+// Tests of the FSMC Mamdani gain scheduler (docs/model.md), controllers/fuzzy_scheduler.hpp.
 //
 // The reference is an independent library: fuzzylite 6 with the same inputs, rules and
 // operators, its integral Centroid at a high resolution. Plus: the sampled reference mode
@@ -25,7 +25,7 @@ namespace {
 using Peaks = std::array<double, 3>;
 
 // ----------------------------------------------------------------------------------
-// The SPEC §4 system in fuzzylite: inputs a, b; one output y with terms L, M, H.
+// The docs/model.md system in fuzzylite: inputs a, b; one output y with terms L, M, H.
 // ----------------------------------------------------------------------------------
 class FuzzyliteScheduler {
  public:
@@ -56,7 +56,7 @@ class FuzzyliteScheduler {
     rules->setDisjunction(new fl::Maximum);
     rules->setImplication(new fl::Minimum);
     rules->setActivation(new fl::General);
-    // SPEC §4 rule table.
+    // docs/model.md rule table.
     for (const char* text : {"if a is L and b is L then y is L", "if a is L and b is M then y is L",
                              "if a is L and b is H then y is M", "if a is M and b is L then y is M",
                              "if a is M and b is M then y is M", "if a is M and b is H then y is H",
@@ -69,7 +69,7 @@ class FuzzyliteScheduler {
     if (!engine_.isReady(&status)) throw std::runtime_error("fuzzylite engine: " + status);
   }
 
-  // Peaks must be sorted; the output default value is the universe midpoint (SPEC §4).
+  // Peaks must be sorted; the output default value is the universe midpoint (docs/model.md).
   double evaluate(double a, double b, const Peaks& sorted, double lo, double hi) {
     y_->setRange(lo, hi);
     y_->setDefaultValue(0.5 * (lo + hi));
@@ -121,7 +121,7 @@ Case random_case(std::mt19937_64& rng) {
   const double grid[5] = {0.0, 0.25, 0.5, 0.75, 1.0};
   c.a = unit(rng) < 0.15 ? grid[rng() % 5] : unit(rng);
   c.b = unit(rng) < 0.15 ? grid[rng() % 5] : unit(rng);
-  // Universe: SPEC's λ and k universes, or a random one (range ≥ 1, see the tolerance).
+  // Universe: the documented λ and k universes, or a random one (range ≥ 1, see the tolerance).
   switch (rng() % 4) {
     case 0: c.lo = 0.1; c.hi = 10.0; break;
     case 1: c.lo = 0.1; c.hi = 150.0; break;
@@ -267,7 +267,7 @@ TEST(FuzzySchedulerExact, NoRuleFiresGivesUniverseMidpoint) {
   EXPECT_DOUBLE_EQ(centroid_sampled<double>({1.0, 4.0, 8.0}, 0.1, 10.0, none), 5.05);
   // fuzzylite with its default value set to the midpoint does the same when no rule fires,
   // which an input outside the input terms' support (a = 1.5) provokes there. (The scheduler
-  // clamps a to [0, 1] instead, as SPEC's a = min(|s|/S, 1) is never above 1.)
+  // clamps a to [0, 1] instead, as the documented a = min(|s|/S, 1) is never above 1.)
   FuzzyliteScheduler fz(1000);
   EXPECT_DOUBLE_EQ(fz.evaluate(1.5, 0.3, {1.0, 4.0, 8.0}, 0.1, 10.0), 5.05);
   // Degenerate universe: zero area, midpoint, no NaN.

@@ -3,6 +3,7 @@
 points at the same or a higher layer than allowed.
 
     tests/layering_test.py [SOURCE_DIR]        # exit 1 and a list of offending lines
+    tests/layering_test.py --self-test DIR     # the check catches an injected upward include
 
 The allowed dependencies of each folder are declared below (the same order as the CMake
 targets). A folder may include itself and any folder it lists."""
@@ -49,7 +50,28 @@ def violations(root: pathlib.Path):
                     yield f"{path.relative_to(root)}:{number}: {layer}/ includes {target} ({top}/ is not below {layer}/)"
 
 
+def self_test(root: pathlib.Path) -> int:
+    """The checker must notice a model header that includes a controller: copy the tree's
+    sources, add such an include to plant/auv_model.hpp, and expect exactly that line."""
+    import shutil
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = pathlib.Path(tmp)
+        for layer in ALLOWED:
+            if (root / layer).is_dir():
+                shutil.copytree(root / layer, copy / layer)
+        model = copy / "plant" / "auv_model.hpp"
+        model.write_text('#include "controllers/smc.hpp"\n' + model.read_text(encoding="utf-8"), encoding="utf-8")
+        bad = list(violations(copy))
+        clean = list(violations(root))
+    ok = clean == [] and len(bad) == 1 and bad[0].startswith("plant/auv_model.hpp:1: plant/ includes controllers/smc.hpp")
+    print("layering self-test:", "passed" if ok else f"FAILED (clean tree: {clean}, injected: {bad})")
+    return 0 if ok else 1
+
+
 def main() -> int:
+    if len(sys.argv) > 1 and sys.argv[1] == "--self-test":
+        return self_test(pathlib.Path(sys.argv[2]))
     root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[1])
     bad = list(violations(root))
     for v in bad:

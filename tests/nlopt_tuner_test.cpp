@@ -1,4 +1,4 @@
-// NLopt algorithms as tuners (SPEC §6): convergence, budget as a status, the exception
+// NLopt algorithms as tuners (docs/tuners.md): convergence, budget as a status, the exception
 // barrier, gradient requirements, and the seed mutex.
 #include "tuners/nlopt_tuner.hpp"
 

@@ -50,7 +50,7 @@ TEST(SinCosKernel, MatchesLibmToAFewUlp) {
 }
 
 TEST(AuvModel, UnforcedVehicleLosesKineticEnergy) {
-  // T = ½ νᵀ M ν; with τ = 0, Ṫ = −νᵀ D(ν) ν < 0 (νᵀC(ν)ν = 0): passivity (SPEC §1).
+  // T = ½ νᵀ M ν; with τ = 0, Ṫ = −νᵀ D(ν) ν < 0 (νᵀC(ν)ν = 0): passivity (docs/model.md).
   const AuvModel model;
   Eigen::Matrix<double, 6, 1> x;
   x << 0, 0, 0.3, 1.5, -0.8, 0.4;

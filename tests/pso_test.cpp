@@ -1,4 +1,4 @@
-// PSO as the paper's tuner (SPEC §6): defaults, the update rule step by step, budget
+// PSO as the paper's tuner (docs/tuners.md): defaults, the update rule step by step, budget
 // semantics, and independence from the thread count.
 #include "tuners/pso.hpp"
 

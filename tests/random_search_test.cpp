@@ -1,4 +1,4 @@
-// Uniform random search: the baseline (SPEC §6).
+// Uniform random search: the baseline (docs/tuners.md).
 #include "tuners/random_search.hpp"
 
 #include <gmock/gmock.h>

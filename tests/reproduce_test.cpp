@@ -1,5 +1,5 @@
 // auvtune reproduce: a tiny end-to-end run (short horizon, small PSO budget) must write
-// every file, a report that names each inconsistency of SPEC §7, parameter sets that
+// every file, a report that names each inconsistency of docs/paper_discrepancies.md, parameter sets that
 // re-simulate to exactly the indices of its Table 4 CSV, resume finished PSO runs, and
 // reject bad input with exit code 2. AUVTUNE_BINARY is set by CMake.
 #include <gtest/gtest.h>

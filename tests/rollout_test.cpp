@@ -33,7 +33,7 @@ TEST(Smc, PrintedIntegralSurfaceDoesNotConvergeInY) {
   const Indices<double> r = simulate(parse_family("smc"), s, named_parameters(parse_family("smc"), "paper-smc"), &trace);
   ASSERT_FALSE(r.nonfinite);
   // On ë + Λe = 0 the y error oscillates undamped with its initial 8 m amplitude
-  // (SPEC §4): over the last 10 s it still swings by metres.
+  // (docs/model.md): over the last 10 s it still swings by metres.
   double max_abs_ey_last_10s = 0;
   for (size_t n = trace.size() - 10000; n < trace.size(); ++n)
     max_abs_ey_last_10s = std::max(max_abs_ey_last_10s, std::abs(trace[n].pose[1] - trace[n].pose_ref[1]));
@@ -97,7 +97,7 @@ TEST(Rollout, IndicesFollowTheirDefinitionsOnTheTrace) {
   s.horizon_s = 3.0;
   Trace trace;
   const Indices<double> r = simulate(parse_family("smc"), s, named_parameters(parse_family("smc"), "paper-smc"), &trace);
-  // Recompute ITAE_y and RMSE_x from the trace, independently (SPEC §3).
+  // Recompute ITAE_y and RMSE_x from the trace, independently (docs/indices.md).
   double itae_y = 0, sum_sq_x = 0;
   const double h = s.step_s;
   for (size_t n = 0; n < trace.size(); ++n) {

@@ -1,4 +1,4 @@
-// EvaluationBudget: the one place that counts, clamps and traces (SPEC §6), and the
+// EvaluationBudget: the one place that counts, clamps and traces (docs/tuners.md), and the
 // trace CSV writers.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Every registered tuner against the same contract (SPEC §6): never more evaluations than
+// Every registered tuner against the same contract (docs/tuners.md): never more evaluations than
 // the budget, every evaluated θ inside the bounds, same seed → same trace, improvement on
 // the start, clean errors, exceptions of the objective propagated.
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// The objective wrapper every tuner calls instead of the Objective itself (SPEC §6: "The
+// The objective wrapper every tuner calls instead of the Objective itself (docs/tuners.md: "The
 // objective wrapper — not the tuner — counts evaluations, enforces the budget and the
 // bounds, so every tuner is measured the same way").
 //

@@ -1,4 +1,4 @@
-// Any of a table of NLopt algorithms as a tuner ("nlopt:LN_BOBYQA", ...), SPEC §6.
+// Any of a table of NLopt algorithms as a tuner ("nlopt:LN_BOBYQA", ...), docs/tuners.md.
 //
 // - Start point: the centre of the bounds (the global GN_ methods mostly ignore it).
 // - Budget: maxeval is set to the budget, but NLopt treats maxeval as soft, so the

@@ -2,6 +2,8 @@
 // tuners/ knows nothing about AUVs: an Objective is a box-bounded map R^n -> R.
 #pragma once
 
+#include "support/parallel_for.hpp"
+
 #include <Eigen/Core>
 #include <exception>
 #include <stdexcept>
@@ -16,7 +18,7 @@ struct Bounds {
 };
 
 // Mean and spread of the objective re-evaluated under tiny perturbations of what the
-// objective considers "the same problem" (SPEC §3). Not counted against any budget.
+// objective considers "the same problem" (docs/indices.md). Not counted against any budget.
 struct ValidatedCost {
   double mean = 0.0;
   double stddev = 0.0;
@@ -61,7 +63,7 @@ class Objective {
     throw std::logic_error("this objective has no gradient");
   }
 
-  // Validated cost of a point (SPEC §3); default: the single value, zero spread.
+  // Validated cost of a point (docs/indices.md); default: the single value, zero spread.
   virtual ValidatedCost validate(const Eigen::VectorXd& theta) const {
     ValidatedCost v;
     v.mean = v.min = v.max = evaluate(theta);
@@ -77,17 +79,7 @@ inline void Objective::evaluate_batch(const std::vector<Eigen::VectorXd>& popula
                                       std::vector<double>* values, int threads) const {
   values->assign(population.size(), 0.0);
   const int n = static_cast<int>(population.size());
-  std::vector<std::exception_ptr> errors(population.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : 1)
-  for (int i = 0; i < n; ++i) {
-    try {
-      (*values)[i] = evaluate(population[i]);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  }
-  for (const std::exception_ptr& error : errors)
-    if (error) std::rethrow_exception(error);
+  parallel_for(n, threads, [&](int i) { (*values)[i] = evaluate(population[i]); });
 }
 
 }  // namespace auvtune::tuners

@@ -1,4 +1,4 @@
-// Particle swarm optimisation exactly as the paper's tuner (SPEC §6, paper eqs. 18–21).
+// Particle swarm optimisation exactly as the paper's tuner (docs/tuners.md, paper eqs. 18–21).
 //
 // - Swarm of `swarm_size` particles, `iterations` swarm evaluations including the initial
 //   one (defaults 50 × 100 = 5 000 evaluations).

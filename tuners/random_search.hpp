@@ -1,4 +1,4 @@
-// Uniform random search: the baseline every tuner must beat (SPEC §6 budget rules).
+// Uniform random search: the baseline every tuner must beat (docs/tuners.md budget rules).
 //
 // Points are drawn uniformly in the bounds, `batch_size` at a time, from one
 // UniformRng(seed) in a fixed order (point-major), and each batch is evaluated in parallel

@@ -1,5 +1,5 @@
 // The evaluation trace: one record per objective evaluation, in evaluation order
-// (SPEC §6: "an observer that records every evaluation (index, wall time, value, best so
+// (docs/tuners.md: "an observer that records every evaluation (index, wall time, value, best so
 // far)"). Logs are data (pagmo's get_log(), Ceres' Summary::iterations): tuners return
 // the trace, and the writers below are the separate concern of printing it.
 #pragma once

@@ -1,4 +1,4 @@
-// What all tuners share (SPEC §6: "One interface for all: minimise O(θ) over box bounds
+// What all tuners share (docs/tuners.md: "One interface for all: minimise O(θ) over box bounds
 // with a budget counted in objective evaluations (rollouts), a seed, and an observer").
 //
 // Each tuner is a function `Summary run_<tuner>(const Objective&, const TunerRunOptions&,
@@ -20,7 +20,7 @@ namespace auvtune::tuners {
 
 // How much a run may spend and how it is observed; the same for every tuner.
 struct TunerRunOptions {
-  int budget = 5000;          // objective evaluations (SPEC §6: the paper's PSO uses 5 000)
+  int budget = 5000;          // objective evaluations (docs/tuners.md: the paper's PSO uses 5 000)
   std::uint64_t seed = 1;     // every random choice of the run derives from it
   int threads = 1;            // for population evaluation (PSO, random search); >= 1
   bool validate = true;       // compute Summary::validated after the run (not budgeted)
@@ -53,7 +53,7 @@ struct Summary {
   double wall_time_s = 0.0;      // the run, without validation
 
   // Objective::validate(best_theta), after the run, not counted against the budget
-  // (SPEC §3). has_validated is false if TunerRunOptions::validate was off.
+  // (docs/indices.md). has_validated is false if TunerRunOptions::validate was off.
   bool has_validated = false;
   ValidatedCost validated;
 

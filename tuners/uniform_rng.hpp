@@ -4,7 +4,7 @@
 // std::uniform_real_distribution that usually sits on top of it is not (libstdc++ and
 // libc++ differ, and libstdc++ changed it once). So uniforms are made here from the raw
 // 64-bit words: u = (x >> 11) · 2⁻⁵³, the 53 top bits as a double in [0, 1). A seed then
-// gives the same stream on every platform and library version (SPEC §6: deterministic
+// gives the same stream on every platform and library version (docs/tuners.md: deterministic
 // given a seed).
 #pragma once
 
