@@ -1,0 +1,56 @@
+// Every committed reference result still re-simulates bit for bit with today's code:
+// the reproduction's parameter sets (results/reproduction/sets.csv, params/*.json) give
+// their committed ITAE sums, and every finished run of the committed tournament
+// (results/compare/runs/**/summary.json) gives its best_cost at its best_theta.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "closed_loop/controller_family.hpp"
+#include "support/atomic_file.hpp"
+#include "support/csv.hpp"
+
+namespace auvtune {
+namespace {
+namespace fs = std::filesystem;
+
+const fs::path kResults = fs::path(AUVTUNE_TEST_SOURCE_DIR) / "results";
+
+Eigen::VectorXd to_vector(const nlohmann::json& a) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
+  return v;
+}
+
+TEST(CommittedResults, ReproductionSetsResimulateToTheirTableRows) {
+  const fs::path dir = kResults / "reproduction";
+  const CsvTable sets = CsvTable::read(dir / "sets.csv");
+  ASSERT_GE(sets.size(), 6u);
+  for (std::size_t r = 0; r < sets.size(); ++r) {
+    const nlohmann::json p = nlohmann::json::parse(read_file(dir / sets.cell(r, "params_file")));
+    const ControllerFamily family = parse_family(sets.cell(r, "controller"));
+    const Indices<double> got = simulate(family, Scenario{}, to_vector(p.at("params")));
+    EXPECT_EQ(got.objective, sets.number(r, "itae_sum")) << sets.cell(r, "set");
+    EXPECT_EQ(got.chattering, sets.number(r, "chattering_N")) << sets.cell(r, "set");
+  }
+}
+
+TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {
+  int checked = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kResults / "compare" / "runs")) {
+    if (e.path().filename() != "summary.json") continue;
+    const nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
+    Scenario scenario;
+    scenario.horizon_s = j.at("horizon_s").get<double>();
+    scenario.step_s = j.at("step_s").get<double>();
+    const ControllerFamily family = parse_family(j.at("controller").get<std::string>());
+    const Indices<double> got = simulate(family, scenario, to_vector(j.at("best_theta")));
+    EXPECT_EQ(got.objective, j.at("best_cost").get<double>()) << e.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 100);
+}
+
+}  // namespace
+}  // namespace auvtune
