@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 pkgs=(build-essential cmake pkg-config
       libeigen3-dev libnlopt-cxx-dev libceres-dev libbenchmark-dev libbenchmark-tools
       libgtest-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfuzzylite-dev libomp-dev
-      gnuplot-nox valgrind python3 python3-scipy python3-numpy openmpi-bin libopenmpi-dev)
+      gnuplot-nox valgrind python3 python3-scipy python3-numpy openmpi-bin libopenmpi-dev ccache)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -17,5 +17,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build build -j"$(nproc)"
