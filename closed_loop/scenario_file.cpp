@@ -1,5 +1,7 @@
 #include "closed_loop/scenario_file.hpp"
 
+#include "support/format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -20,12 +22,7 @@ struct Field {
   std::function<void(Scenario&, const std::string&)> set_text;  // kText
 };
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return format_double(v); }
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw std::invalid_argument(where + ": " + what);

@@ -9,11 +9,6 @@
 #include "support/format.hpp"
 
 namespace auvtune {
-namespace {
-
-std::string cell(double x) { return std::isnan(x) ? std::string() : format_double(x); }
-
-}  // namespace
 
 void write_landscape_slices(const CompareConfig& config, int threads) {
   const std::vector<RunSpec> plan = plan_runs(config);
@@ -53,8 +48,8 @@ void write_landscape_slices(const CompareConfig& config, int threads) {
     for (Eigen::Index i = 0; i < theta.size(); ++i)
       for (int j = 0; j < kSlicePoints; ++j, ++k) {
         const double delta = -kSliceHalfWidth + 2 * kSliceHalfWidth * j / (kSlicePoints - 1);
-        os << names[static_cast<std::size_t>(i)] << ',' << i << ',' << cell(delta) << ',' << cell(population[k][i])
-           << ',' << cell(values[k]) << ',' << cell(values[k] / c0 - 1) << '\n';
+        os << names[static_cast<std::size_t>(i)] << ',' << i << ',' << format_cell(delta) << ',' << format_cell(population[k][i])
+           << ',' << format_cell(values[k]) << ',' << format_cell(values[k] / c0 - 1) << '\n';
       }
     std::filesystem::create_directories(csv.parent_path());
     write_file_atomically(csv, os.str());

@@ -28,14 +28,8 @@ constexpr double kSignificance = 0.05;
 
 using tuners::format_double;
 
-std::string fmt(double x, int digits = 4) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "n/a" : (x > 0 ? "inf" : "-inf");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
-// A CSV cell: shortest round-trip form, empty for NaN ("no value").
-std::string cell(double x) { return std::isnan(x) ? "" : format_double(x); }
+std::string fmt(double x, int digits = 4) { return format_significant(x, digits); }
+std::string cell(double x) { return format_cell(x); }
 
 // Quantile over values that may hold +inf (a run that has no finite value yet).
 double quantile_inf(std::vector<double> v, double q) {
@@ -557,7 +551,7 @@ class ControllerReport {
     if (!std::filesystem::exists(csv)) return;
     const CsvTable t = CsvTable::read(csv);
     const std::filesystem::path meta = config_.out_dir / "tables" / ("slice_" + name_ + ".json");
-    slice_theta_from_ = "best validated run";
+    slice_theta_from_ = "source run not recorded";
     slice_centre_ = std::nan("");
     if (std::filesystem::exists(meta)) {
       const nlohmann::json j = nlohmann::json::parse(read_file(meta));

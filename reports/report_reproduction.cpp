@@ -28,12 +28,7 @@ const char* kChPretty[3] = {"x", "y", "ψ"};
 // ---------------------------------------------------------------------------------------
 // Number formatting
 
-std::string fmt(const char* f, double x) {
-  if (x != x) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
+std::string fmt(const char* f, double x) { return format_printf(f, x); }
 // Table 4 style: 4 decimals, or 4 significant digits for large values.
 std::string f4(double x) { return std::abs(x) >= 1000 ? fmt("%.4g", x) : fmt("%.4f", x); }
 std::string f3(double x) { return std::abs(x) >= 1000 ? fmt("%.4g", x) : fmt("%.3f", x); }

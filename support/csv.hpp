@@ -118,6 +118,6 @@ class CsvWriter {
 };
 
 // Shortest round-trip form; "" for NaN (a missing value).
-inline std::string num(double x) { return x != x ? std::string() : format_double(x); }
+inline std::string num(double x) { return format_cell(x); }
 
 }  // namespace auvtune

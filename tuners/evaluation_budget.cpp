@@ -10,7 +10,6 @@ namespace auvtune::tuners {
 
 namespace {
 
-std::string num(double x) { return format_double(x); }
 
 }  // namespace
 
@@ -25,14 +24,14 @@ void check_bounds(const Bounds& bounds, int dimension) {
   for (int i = 0; i < dimension; ++i) {
     const double lo = bounds.lower[i], hi = bounds.upper[i];
     if (!std::isfinite(lo))
-      throw std::invalid_argument("bound " + std::to_string(i) + ": lower " + num(lo) +
+      throw std::invalid_argument("bound " + std::to_string(i) + ": lower " + format_double(lo) +
                                   " is not finite");
     if (!std::isfinite(hi))
-      throw std::invalid_argument("bound " + std::to_string(i) + ": upper " + num(hi) +
+      throw std::invalid_argument("bound " + std::to_string(i) + ": upper " + format_double(hi) +
                                   " is not finite");
     if (lo > hi)
-      throw std::invalid_argument("bound " + std::to_string(i) + ": lower " + num(lo) +
-                                  " > upper " + num(hi));
+      throw std::invalid_argument("bound " + std::to_string(i) + ": lower " + format_double(lo) +
+                                  " > upper " + format_double(hi));
   }
 }
 
