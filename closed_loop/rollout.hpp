@@ -30,7 +30,11 @@ class ClosedLoop {
   using Law = LawOutput<S, kStates>;
 
   ClosedLoop(const Scenario& scenario, const S* theta)
-      : scenario_(scenario), plant_(scenario.simulated_plant()), controller_(scenario.controller_settings(), theta) {}
+      : scenario_(scenario),
+        plant_(scenario.simulated_plant()),
+        controller_(scenario.controller_settings(), theta),
+        period_steps_(scenario.mode == ControllerMode::kSampled ? scenario.control_period_steps() : 1),
+        measurement_on_(scenario.measurement.active()) {}
 
   State initial_state() const {
     State x;
@@ -40,6 +44,22 @@ class ClosedLoop {
     }
     controller_.initial_states(x.data() + 6);
     return x;
+  }
+
+  // What the controller is fed at step n: the true point, or with measurement noise the
+  // point plus the noise of step n (pose, velocity; sin/cos of the measured ψ).
+  ControlPoint<S> measured(const ControlPoint<S>& p, long n) const {
+    if (!measurement_on_) return p;
+    const MeasurementNoise& m = scenario_.measurement;
+    const Vec3<double> np = step_noise(m.seed ^ 0x6d656173706f7365ULL, n);  // "measpose"
+    const Vec3<double> nv = step_noise(m.seed ^ 0x6d65617376656c6fULL, n);  // "measvelo"
+    ControlPoint<S> q = p;
+    for (int i = 0; i < 3; ++i) {
+      q.pose_earth[i] = q.pose_earth[i] + S(m.pose_std[i] * np[i]);
+      q.nu_body[i] = q.nu_body[i] + S(m.nu_std[i] * nv[i]);
+    }
+    sin_cos(q.pose_earth[2], &q.sin_psi, &q.cos_psi);
+    return q;
   }
 
   ControlPoint<S> point(double t_s, const State& x) const {
@@ -89,13 +109,21 @@ class ClosedLoop {
 
   // Sample n: the controller's per-step update (FSMC's scheduler), the law, and the
   // indices' contribution of t_n (docs/indices.md).
+  // With a control period of p > 1 steps (sampled mode), the law runs at n = 0, p, 2p, …
+  // and its output is held in between.
   template <typename Accumulator>
   Sample sample(long n, const State& x, Accumulator* acc) {
     Sample out;
     const double t = static_cast<double>(n) * scenario_.step_s;
     out.point = point(t, x);
-    controller_.begin_step(out.point, x.data() + 6);
-    controller_.law(out.point, x.data() + 6, &out.law);
+    if (period_steps_ == 1 || n % period_steps_ == 0) {
+      const ControlPoint<S> fed = measured(out.point, n);
+      controller_.begin_step(fed, x.data() + 6);
+      controller_.law(fed, x.data() + 6, &out.law);
+      if (period_steps_ > 1) held_law_ = out.law;
+    } else {
+      out.law = held_law_;
+    }
     out.tau_applied = applied(out.law.tau_body);
     Vec3<S> error;
     for (int i = 0; i < 3; ++i) error[i] = out.point.pose_earth[i] - S(out.point.ref.pose[i]);
@@ -118,7 +146,7 @@ class ClosedLoop {
       const ControlPoint<S> ps = point(ts, xs);
       if (sampled) return derivative(ps, at_n.law, e_dist);
       Law ls;
-      controller_.law(ps, xs.data() + 6, &ls);
+      controller_.law(measurement_on_ ? measured(ps, n) : ps, xs.data() + 6, &ls);
       return derivative(ps, ls, e_dist);
     };
     return rk4_step(t, x, k1, h, f);
@@ -138,6 +166,9 @@ class ClosedLoop {
   const Scenario& scenario_;
   AuvModel plant_;
   Ctrl controller_;
+  long period_steps_;
+  bool measurement_on_;
+  Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
 };
 
 // Accumulates the indices of docs/indices.md sample by sample.

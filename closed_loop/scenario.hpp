@@ -2,6 +2,7 @@
 // Built by closed_loop/scenario_file.hpp from scenarios/*.toml; everything below takes this.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -31,6 +32,16 @@ struct Disturbance {
 };
 
 
+// Noise on the state the controller is fed (not on the plant): ζ_meas = ζ + σ_ζ ⊙ n_ζ,
+// ν_meas = ν + σ_ν ⊙ n_ν, with n ~ N(0, I) drawn per step (per control sample in sampled
+// mode) from counter-based streams of `seed` and held over it (docs/model.md). 0 = exact.
+struct MeasurementNoise {
+  Vec3<double> pose_std = Vec3<double>::Zero();  // m, m, rad
+  Vec3<double> nu_std = Vec3<double>::Zero();    // m/s, m/s, rad/s
+  std::uint64_t seed = 2;
+  bool active() const { return !(pose_std.isZero(0.0) && nu_std.isZero(0.0)); }
+};
+
 struct Scenario {
   std::string name = "paper";
   Vec3<double> pose0 = Vec3<double>(1.0, 9.0, 0.5);  // ζ(0): x m, y m, ψ rad
@@ -39,6 +50,10 @@ struct Scenario {
   double step_s = 1e-3;
   double horizon_s = 40.0;
   ControllerMode mode = ControllerMode::kContinuous;
+  // Sampled mode: τ is recomputed every control_period_s (a whole number of steps) and held
+  // in between — a digital controller slower than the integrator; 0 = every step.
+  double control_period_s = 0.0;
+  MeasurementNoise measurement;
   AuvParameters plant;            // the simulated vehicle
   double plant_mass_scale = 1.0;  // model mismatch: plant = nominal scaled
   double plant_damping_scale = 1.0;
@@ -52,8 +67,15 @@ struct Scenario {
   FuzzySettings fuzzy;
 
   long steps() const { return static_cast<long>(horizon_s / step_s + 0.5); }
+  // Steps per control sample (≥ 1).
+  long control_period_steps() const {
+    return control_period_s > 0.0 ? std::max(1L, static_cast<long>(control_period_s / step_s + 0.5)) : 1L;
+  }
   ControllerSettings controller_settings() const {
-    return ControllerSettings{controller_model, step_s, surface, boundary_layer, fuzzy};
+    // The law's sampling interval: what FSMC's backward difference of s divides by.
+    const double period_s = static_cast<double>(control_period_steps()) * step_s;
+    return ControllerSettings{controller_model, control_period_steps() > 1 ? period_s : step_s, surface,
+                              boundary_layer, fuzzy};
   }
   AuvParameters simulated_plant() const {
     return plant.scaled(plant_mass_scale, plant_damping_scale);

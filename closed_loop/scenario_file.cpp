@@ -68,6 +68,22 @@ const std::vector<Field>& schema() {
       else if (v == "sampled") s.mode = ControllerMode::kSampled;
       else throw std::invalid_argument("must be 'continuous' or 'sampled', got '" + v + "'");
     }));
+    f.push_back(number("simulation.control_period", "sampled mode: τ recomputed every this many s (a whole number of steps) and held; 0 = every step",
+                       [](Scenario& s, double v) { s.control_period_s = v; }));
+    // Measurement noise on the state fed to the controller (docs/model.md).
+    for (int i = 0; i < 3; ++i) {
+      const std::string unit = i < 2 ? "m" : "rad";
+      f.push_back(number(std::string("measurement.pose_std_") + ch[i], "std of the noise on the measured " + std::string(ch[i]) + " (" + unit + ")",
+                         [i](Scenario& s, double v) { s.measurement.pose_std[i] = v; }));
+    }
+    for (int i = 0; i < 3; ++i) {
+      const std::string unit = i < 2 ? "m/s" : "rad/s";
+      f.push_back(number(std::string("measurement.nu_std_") + nu[i], "std of the noise on the measured " + std::string(nu[i]) + " (" + unit + ")",
+                         [i](Scenario& s, double v) { s.measurement.nu_std[i] = v; }));
+    }
+    f.push_back(integer("measurement.seed", "seed of the measurement noise", [](Scenario& s, double v) {
+      s.measurement.seed = static_cast<std::uint64_t>(v);
+    }));
     // Plant (Table 2 with Fossen's signs) and model mismatch.
     struct P { const char* key; double AuvParameters::*member; const char* help; };
     const P params[] = {
@@ -225,6 +241,19 @@ void validate_scenario(const Scenario& s) {
     fail(w, "simulation.horizon " + fmt(s.horizon_s) + " is not a whole number of steps of " + fmt(s.step_s) +
                 " (" + fmt(n) + " steps)");
   if (n > 1e9) fail(w, "simulation.horizon / step = " + fmt(n) + " steps is too many");
+  if (s.steps() < 1) fail(w, "the rollout has no step: simulation.horizon " + fmt(s.horizon_s) + " < step " + fmt(s.step_s));
+  if (s.control_period_s < 0 || !std::isfinite(s.control_period_s))
+    fail(w, "simulation.control_period must be >= 0, got " + fmt(s.control_period_s));
+  if (s.control_period_s > 0) {
+    const double k = s.control_period_s / s.step_s;
+    if (std::abs(k - std::round(k)) > 1e-9 * std::max(1.0, k) || std::round(k) < 1)
+      fail(w, "simulation.control_period " + fmt(s.control_period_s) + " is not a whole number of steps of " + fmt(s.step_s));
+    if (std::round(k) > 1 && s.mode != ControllerMode::kSampled)
+      fail(w, "simulation.control_period " + fmt(s.control_period_s) + " > step needs simulation.mode = \"sampled\"");
+  }
+  for (int i = 0; i < 3; ++i)
+    if (!(s.measurement.pose_std[i] >= 0) || !(s.measurement.nu_std[i] >= 0))
+      fail(w, "measurement noise standard deviations must be >= 0");
   const AuvParameters p = s.simulated_plant();
   if (!(p.m_u() > 0 && p.m_v() > 0 && p.m_r() > 0))
     fail(w, "the plant's inertia M must be positive definite (check plant.m, plant.Iz, added masses, mass_scale)");
