@@ -50,6 +50,8 @@ struct SetInfo {
   std::string id, label, column, source, controller;
 };
 
+// Everything the report reads, loaded once by load(): the figures and each section of the
+// page take it by const reference (§3 alone also reads params/<set>.json).
 struct Data {
   fs::path dir;
   json run;
@@ -397,25 +399,133 @@ std::vector<Figure> render_figures(const Data& d, bool render) {
   }
   return figs;
 }
-
 // ---------------------------------------------------------------------------------------
-// The markdown report
+// The markdown report: build_markdown() writes the sections in page order, one function
+// each, all reading the Data loaded once; the few findings that several sections cite are
+// computed once, beforehand.
 
 std::string md_figure(const Figure& f) { return "![" + f.caption + "](" + f.file + ")\n\n*" + f.caption + "*\n\n"; }
 
-void build_markdown(const Data& d, const std::vector<Figure>& figs) {
-  std::ostringstream md;
+// The markdown of figure NAME (figures/NAME.png), or nothing if it was not drawn.
+std::string figure_md(const std::vector<Figure>& figs, const std::string& name) {
+  for (const auto& f : figs)
+    if (f.file == "figures/" + name + ".png") return md_figure(f);
+  return std::string();
+}
+
+// "a; b; c", or "none" for an empty list.
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
+  return s.empty() ? std::string("none") : s;
+}
+
+double horizon_s(const Data& d) { return d.run["scenario"]["horizon_s"].get<double>(); }
+double step_s(const Data& d) { return d.run["scenario"]["step_s"].get<double>(); }
+
+// Baselines of FSMC-PSO: SMC with the Table 3 gains and our PSO re-tunings; the paper's
+// printed Table 3 parameters.
+const std::vector<std::string> kFair = {"paper-smc", "smc-pso", "sta-pso"};
+const std::vector<std::string> kPrinted = {"paper-smc", "paper-smc-pso", "paper-sta-pso"};
+
+// ---- Findings computed from the tables (the sections quote them)
+
+// The (index, channel) cells of Table 4 where FSMC-PSO is lower than every baseline; every
+// other cell is listed in `losses` with the best baseline and both values.
+struct CellWins {
+  int wins = 0;
+  std::vector<std::string> losses;
+};
+
+// Our FSMC-PSO against `baselines`, all simulated here.
+CellWins fsmc_wins(const Data& d, const std::vector<std::string>& baselines) {
+  CellWins w;
+  for (int i = 0; i < 5; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double f = d.t4("fsmc-pso", i, c);
+      std::string best_id;
+      double best = INFINITY;
+      for (const auto& b : baselines)
+        if (d.t4(b, i, c) < best) {
+          best = d.t4(b, i, c);
+          best_id = b;
+        }
+      if (f < best)
+        ++w.wins;
+      else
+        w.losses.push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " (" + d.set(best_id).label + " " +
+                           f4(best) + " vs " + f4(f) + ")");
+    }
+  return w;
+}
+
+// The same within the paper's own Table 4: its FSMC-PSO against its SMC, SMC-PSO, STA-PSO.
+CellWins fsmc_wins_in_paper_table4(const Data& d) {
+  CellWins w;
+  for (int i = 0; i < 5; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double f = d.t4("fsmc-pso", i, c, "paper");
+      double best = INFINITY;
+      std::string best_col;
+      for (const auto& b : kPrinted)
+        if (d.t4(b, i, c, "paper") < best) {
+          best = d.t4(b, i, c, "paper");
+          best_col = d.set(b).column;
+        }
+      if (f < best)
+        ++w.wins;
+      else
+        w.losses.push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " (" + best_col + " " + f4(best) + " vs " +
+                           f4(f) + ")");
+    }
+  return w;
+}
+
+// Printed improvement cells of the paper that do not follow from its own Table 4 by more
+// than the rounding of both tables allows.
+std::vector<std::string> improvement_slips(const Data& d) {
+  std::vector<std::string> slips;
+  for (int i = 0; i < 5; ++i)
+    for (int c = 0; c < 3; ++c)
+      for (const char* v : {"SMC", "SMC-PSO", "STA-PSO"}) {
+        const double printed_v = d.impr(v, i, c, "paper_printed"), recomputed = d.impr(v, i, c, "paper_recomputed");
+        // What rounding allows: Table 4 is printed to 4 decimals (±5e-5 on baseline b and FSMC f),
+        // the improvements to 2 decimals (1 for STA-PSO).
+        const double b = d.t4(std::string(v) == "SMC" ? "paper-smc" : (std::string(v) == "SMC-PSO" ? "paper-smc-pso" : "paper-sta-pso"), i, c, "paper");
+        const double f = d.t4("fsmc-pso", i, c, "paper");
+        const double tol = 100.0 * (5e-5 * f / (b * b) + 5e-5 / b) + (std::string(v) == "STA-PSO" ? 0.05 : 0.005) + 1e-9;
+        if (std::abs(printed_v - recomputed) > tol)
+          slips.push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " vs " + v + ": printed " +
+                          fmt("%.2f", printed_v) + ", from Table 4 " + fmt("%.3f", recomputed) + " ± " +
+                          fmt("%.3f", tol));
+      }
+  return slips;
+}
+
+// Largest improvement of FSMC-PSO over `versus` on `index` (column `col` of
+// improvements.csv) among the three channels; that channel in *channel.
+double max_improvement(const Data& d, const char* versus, int index, const char* col, int* channel) {
+  double m = -INFINITY;
+  for (int c = 0; c < 3; ++c) {
+    const double v = d.impr(versus, index, c, col);
+    if (v > m) {
+      m = v;
+      *channel = c;
+    }
+  }
+  return m;
+}
+
+// ---- Preamble
+
+// The title, the warnings of a quick run or a changed horizon, and how the run was made:
+// command, wall time, stages, PSO settings, scenario.
+void write_run_overview(std::ostream& md, const Data& d) {
   const json& run = d.run;
   const bool quick = run["quick"].get<bool>();
-  const double T = run["scenario"]["horizon_s"].get<double>();
-  const double h = run["scenario"]["step_s"].get<double>();
+  const double T = horizon_s(d);
+  const double h = step_s(d);
   const int budget = run["budget"].get<int>();
-  auto fig = [&](const std::string& name) {
-    for (const auto& f : figs)
-      if (f.file == "figures/" + name + ".png") return md_figure(f);
-    return std::string();
-  };
-
   md << "# Reproduction: Hybrid Fuzzy-SMC Controller with PSO for an AUV (Silaa et al., Actuators 2026, 15(2), 90)\n\n";
   md << "Generated by `auvtune reproduce` from the CSV/JSON files in this directory "
         "(`auvtune reproduce --report-only --out DIR` rebuilds this page and the figures from them alone).\n\n";
@@ -471,68 +581,88 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
     for (const auto& o : run["overrides"]) md << " `" << o.get<std::string>() << "`";
   }
   md << ".\n\n";
+}
 
-  // ---- Verdict
-  const std::vector<std::string> fair = {"paper-smc", "smc-pso", "sta-pso"};
-  const std::vector<std::string> printed = {"paper-smc", "paper-smc-pso", "paper-sta-pso"};
-  auto wins = [&](const std::vector<std::string>& baselines, std::vector<std::string>* losses) {
-    int n = 0;
-    for (int i = 0; i < 5; ++i)
-      for (int c = 0; c < 3; ++c) {
-        const double f = d.t4("fsmc-pso", i, c);
-        std::string best_id;
-        double best = INFINITY;
-        for (const auto& b : baselines)
-          if (d.t4(b, i, c) < best) {
-            best = d.t4(b, i, c);
-            best_id = b;
-          }
-        if (f < best)
-          ++n;
-        else
-          losses->push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " (" + d.set(best_id).label + " " + f4(best) +
-                            " vs " + f4(f) + ")");
-      }
-    return n;
-  };
-  std::vector<std::string> loss_fair, loss_printed, loss_paper, loss_no_sta;
-  const int win_fair = wins(fair, &loss_fair);
-  const int win_no_sta = wins({"paper-smc", "smc-pso"}, &loss_no_sta);
-  const int win_printed = wins(printed, &loss_printed);
-  int win_paper = 0;
-  for (int i = 0; i < 5; ++i)
-    for (int c = 0; c < 3; ++c) {
-      const double f = d.t4("fsmc-pso", i, c, "paper");
-      double best = INFINITY;
-      std::string best_col;
-      for (const auto& b : printed)
-        if (d.t4(b, i, c, "paper") < best) {
-          best = d.t4(b, i, c, "paper");
-          best_col = d.set(b).column;
-        }
-      if (f < best)
-        ++win_paper;
-      else
-        loss_paper.push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " (" + best_col + " " + f4(best) + " vs " +
-                             f4(f) + ")");
-    }
-  auto max_impr = [&](const char* versus, int index, const char* col, int* channel) {
-    double m = -INFINITY;
-    for (int c = 0; c < 3; ++c) {
-      const double v = d.impr(versus, index, c, col);
-      if (v > m) {
-        m = v;
-        *channel = c;
-      }
-    }
-    return m;
-  };
-  auto join = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
-    return s.empty() ? std::string("none") : s;
-  };
+// ---- 1. Verdict
 
+// "FSMC-PSO achieves the lowest value of every index in every channel".
+void write_lowest_index_claim(std::ostream& md, const Data& d, const CellWins& in_paper_table4) {
+  const CellWins fair = fsmc_wins(d, kFair);
+  const CellWins no_sta = fsmc_wins(d, {"paper-smc", "smc-pso"});
+  const CellWins printed = fsmc_wins(d, kPrinted);
+  md << "- **\"FSMC-PSO achieves the lowest value of every index in every channel\"** — against SMC (Table 3) and our "
+        "re-tuned SMC-PSO and STA-PSO it is lowest in **"
+     << fair.wins << " of 15** (index, channel) cells; losses: " << join(fair.losses) << ".\n";
+  md << "  Against SMC (Table 3) and our SMC-PSO only (STA-PSO left out): " << no_sta.wins << " of 15; losses: "
+     << join(no_sta.losses) << ".\n";
+  md << "  Against the paper's printed Table 3 parameters (simulated here): " << printed.wins
+     << " of 15; losses: " << join(printed.losses) << ".\n";
+  md << "  In the paper's own Table 4 it is lowest in " << in_paper_table4.wins << " of 15; losses: "
+     << join(in_paper_table4.losses)
+     << " — so the claim does not even hold in the paper's own table (its improvement table prints −12.4 % for ITAE ψ "
+        "vs STA-PSO).\n";
+}
+
+// "Up to 86.58 % reduction in ITAE" and "73.53 % reduction in ITSE" compared to classical SMC.
+void write_reduction_claims(std::ostream& md, const Data& d) {
+  int ch_smc = 0, ch_pso = 0, ch_pso_t3 = 0, ch_itse = 0;
+  const double vs_smc = max_improvement(d, "SMC", 1, "ours_vs_ours", &ch_smc);
+  const double vs_pso = max_improvement(d, "SMC-PSO", 1, "ours_vs_ours", &ch_pso);
+  const double vs_pso_t3 = max_improvement(d, "SMC-PSO", 1, "ours_vs_table3", &ch_pso_t3);
+  const double itse_smc = max_improvement(d, "SMC", 3, "ours_vs_ours", &ch_itse);
+  md << "- **\"Up to 86.58 % reduction in ITAE compared to classical SMC\"** — here the largest ITAE reduction of "
+        "FSMC-PSO (ours) vs SMC (Table 3) is "
+     << pct_plain(vs_smc) << " (channel " << kChPretty[ch_smc] << "); vs our SMC-PSO " << pct_plain(vs_pso)
+     << " (channel " << kChPretty[ch_pso] << "); vs the paper's SMC-PSO parameters " << pct_plain(vs_pso_t3)
+     << " (channel " << kChPretty[ch_pso_t3] << "). The paper's 86.58 % is its x-channel figure vs SMC-PSO "
+        "(see §8 item 5).\n";
+  md << "- **\"73.53 % reduction in ITSE compared to classical SMC\"** — here the largest ITSE reduction vs SMC is "
+     << pct_plain(itse_smc) << " (channel " << kChPretty[ch_itse] << ").\n";
+}
+
+// "FSMC-PSO reduces chattering compared to SMC and SMC-PSO".
+void write_chattering_claim(std::ostream& md, const Data& d) {
+  md << "- **\"FSMC-PSO reduces chattering compared to SMC and SMC-PSO\"** — chattering index Σ‖τ(t_{n+1}) − "
+        "τ(t_n)‖₁ here: FSMC-PSO (ours) "
+     << fmt("%.3g", d.set_num("fsmc-pso", "chattering_N")) << " N vs SMC (Table 3) "
+     << fmt("%.3g", d.set_num("paper-smc", "chattering_N")) << " N, SMC-PSO (ours) "
+     << fmt("%.3g", d.set_num("smc-pso", "chattering_N")) << " N, STA-PSO (ours) "
+     << fmt("%.3g", d.set_num("sta-pso", "chattering_N")) << " N; "
+     << (d.set_num("fsmc-pso", "chattering_N") <
+                 std::min(d.set_num("paper-smc", "chattering_N"), d.set_num("smc-pso", "chattering_N"))
+             ? "the claim holds on this index"
+             : "the claim does not hold on this index")
+     << " (caveat: τ is sampled at t_n, and in `continuous` mode the sign() switching of SMC happens between RK4 "
+        "stages, so this index under-counts SMC's switching; the FSMC's gains themselves jump between steps).\n";
+}
+
+// "FSMC-PSO has the best tracking under every noise level".
+void write_noise_claim(std::ostream& md, const Data& d) {
+  const json& run = d.run;
+  const auto levels = run["robustness"]["levels"];
+  int best_levels = 0;
+  std::string detail;
+  for (const auto& lv : levels) {
+    const std::string level = num(lv.get<double>());
+    std::string best_id;
+    double best = INFINITY;
+    for (const auto& id : kMain) {
+      const double m = d.robust.number(d.robust.find({{"set", id}, {"level", level}}), "itae_sum_mean");
+      if (m < best) {
+        best = m;
+        best_id = id;
+      }
+    }
+    if (best_id == "fsmc-pso") ++best_levels;
+    detail += (detail.empty() ? "" : ", ") + std::string("d=") + level + ": " + d.set(best_id).label;
+  }
+  md << "- **\"FSMC-PSO has the best tracking under every noise level\"** — lowest mean ITAE sum among the four "
+        "comparable controllers at "
+     << best_levels << " of " << levels.size() << " levels (" << detail << "); see §7.\n\n";
+}
+
+void write_verdict(std::ostream& md, const Data& d, const CellWins& in_paper_table4) {
+  const double T = horizon_s(d);
   md << "## 1. Verdict: do the paper's claims hold here?\n\n";
   md << "ITAE sums O = ITAE_x + ITAE_y + ITAE_ψ (the PSO objective) over " << fmt("%g", T)
      << " s; validated = mean ± std of O under 12 tiny initial-state perturbations plus the nominal run "
@@ -566,71 +696,18 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
     md << " FSMC-PSO (ours) is better, by more than the summed validation spreads, than: " << join(beats)
        << "; within the spread of (no win either way): " << join(ties) << "; worse than: " << join(loses) << ".\n";
   }
-  md << "- **\"FSMC-PSO achieves the lowest value of every index in every channel\"** — against SMC (Table 3) and our "
-        "re-tuned SMC-PSO and STA-PSO it is lowest in **"
-     << win_fair << " of 15** (index, channel) cells; losses: " << join(loss_fair) << ".\n";
-  md << "  Against SMC (Table 3) and our SMC-PSO only (STA-PSO left out): " << win_no_sta << " of 15; losses: "
-     << join(loss_no_sta) << ".\n";
-  md << "  Against the paper's printed Table 3 parameters (simulated here): " << win_printed
-     << " of 15; losses: " << join(loss_printed) << ".\n";
-  md << "  In the paper's own Table 4 it is lowest in " << win_paper << " of 15; losses: " << join(loss_paper)
-     << " — so the claim does not even hold in the paper's own table (its improvement table prints −12.4 % for ITAE ψ "
-        "vs STA-PSO).\n";
-  {
-    int ch_smc = 0, ch_pso = 0, ch_pso_t3 = 0, ch_itse = 0;
-    const double vs_smc = max_impr("SMC", 1, "ours_vs_ours", &ch_smc);
-    const double vs_pso = max_impr("SMC-PSO", 1, "ours_vs_ours", &ch_pso);
-    const double vs_pso_t3 = max_impr("SMC-PSO", 1, "ours_vs_table3", &ch_pso_t3);
-    const double itse_smc = max_impr("SMC", 3, "ours_vs_ours", &ch_itse);
-    md << "- **\"Up to 86.58 % reduction in ITAE compared to classical SMC\"** — here the largest ITAE reduction of "
-          "FSMC-PSO (ours) vs SMC (Table 3) is "
-       << pct_plain(vs_smc) << " (channel " << kChPretty[ch_smc] << "); vs our SMC-PSO " << pct_plain(vs_pso)
-       << " (channel " << kChPretty[ch_pso] << "); vs the paper's SMC-PSO parameters " << pct_plain(vs_pso_t3)
-       << " (channel " << kChPretty[ch_pso_t3] << "). The paper's 86.58 % is its x-channel figure vs SMC-PSO "
-          "(see §8 item 5).\n";
-    md << "- **\"73.53 % reduction in ITSE compared to classical SMC\"** — here the largest ITSE reduction vs SMC is "
-       << pct_plain(itse_smc) << " (channel " << kChPretty[ch_itse] << ").\n";
-  }
-  // Chattering claim.
-  {
-    md << "- **\"FSMC-PSO reduces chattering compared to SMC and SMC-PSO\"** — chattering index Σ‖τ(t_{n+1}) − "
-          "τ(t_n)‖₁ here: FSMC-PSO (ours) "
-       << fmt("%.3g", d.set_num("fsmc-pso", "chattering_N")) << " N vs SMC (Table 3) "
-       << fmt("%.3g", d.set_num("paper-smc", "chattering_N")) << " N, SMC-PSO (ours) "
-       << fmt("%.3g", d.set_num("smc-pso", "chattering_N")) << " N, STA-PSO (ours) "
-       << fmt("%.3g", d.set_num("sta-pso", "chattering_N")) << " N; "
-       << (d.set_num("fsmc-pso", "chattering_N") <
-                   std::min(d.set_num("paper-smc", "chattering_N"), d.set_num("smc-pso", "chattering_N"))
-               ? "the claim holds on this index"
-               : "the claim does not hold on this index")
-       << " (caveat: τ is sampled at t_n, and in `continuous` mode the sign() switching of SMC happens between RK4 "
-          "stages, so this index under-counts SMC's switching; the FSMC's gains themselves jump between steps).\n";
-  }
-  // Robustness claim.
-  {
-    const auto levels = run["robustness"]["levels"];
-    int best_levels = 0;
-    std::string detail;
-    for (const auto& lv : levels) {
-      const std::string level = num(lv.get<double>());
-      std::string best_id;
-      double best = INFINITY;
-      for (const auto& id : kMain) {
-        const double m = d.robust.number(d.robust.find({{"set", id}, {"level", level}}), "itae_sum_mean");
-        if (m < best) {
-          best = m;
-          best_id = id;
-        }
-      }
-      if (best_id == "fsmc-pso") ++best_levels;
-      detail += (detail.empty() ? "" : ", ") + std::string("d=") + level + ": " + d.set(best_id).label;
-    }
-    md << "- **\"FSMC-PSO has the best tracking under every noise level\"** — lowest mean ITAE sum among the four "
-          "comparable controllers at "
-       << best_levels << " of " << levels.size() << " levels (" << detail << "); see §7.\n\n";
-  }
+  write_lowest_index_claim(md, d, in_paper_table4);
+  write_reduction_claims(md, d);
+  write_chattering_claim(md, d);
+  write_noise_claim(md, d);
+}
 
-  // ---- Scenario choices
+// ---- 2. Scenario choices
+
+void write_scenario_choices(std::ostream& md, const Data& d) {
+  const json& run = d.run;
+  const double T = horizon_s(d);
+  const double h = step_s(d);
   md << "## 2. Scenario choices (defaults that differ from, or are missing in, the printed paper)\n\n";
   md << "| choice | here | why |\n|---|---|---|\n";
   md << "| model signs | M ν̇ = −C(ν)ν − D(ν)ν + τ + E, X_u = −70 … (Fossen) | the print drops every minus sign "
@@ -669,8 +746,11 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
         "100 are our choice (docs/model.md) |\n";
   md << "| SMC-PSO / STA-PSO bounds | as printed (paper/bounds.csv) | the paper's own results lie outside them (§8 "
         "item 3) |\n\n";
+}
 
-  // ---- Parameter sets
+// ---- 3. Parameter sets (each read from params/<set>.json)
+
+void write_parameter_sets(std::ostream& md, const Data& d) {
   md << "## 3. Parameter sets\n\n";
   md << "Each set is saved as `params/<set>.json` (loadable by `auvtune simulate --controller C --params FILE`); our "
         "PSO runs are in `tuning/<controller>-pso/` (summary.json with the best θ, validated cost and per-iteration "
@@ -686,8 +766,12 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
        << theta << " |\n";
   }
   md << "\n";
+}
 
-  // ---- Table 4
+// ---- 4. Table 4 rebuilt
+
+void write_table4(std::ostream& md, const Data& d) {
+  const double T = horizon_s(d);
   md << "## 4. Table 4 rebuilt (nominal scenario, T = " << fmt("%g", T) << " s)\n\n";
   md << "Each cell: our value, then (in brackets) its deviation from the paper's printed value of that column. "
         "\"T3\" = the paper's printed Table 3 parameters simulated here; \"ours\" = our PSO tuning. "
@@ -718,30 +802,23 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
     md << "| " << d.set(id).label << " | " << fmt("%.4g", d.set_num(id, "control_effort_N2s")) << " | "
        << fmt("%.4g", d.set_num(id, "chattering_N")) << " |\n";
   md << "\n";
+}
 
-  // ---- Improvements
+// ---- 5. Improvements
+
+void write_improvements(std::ostream& md, const Data& d, const std::vector<std::string>& slips) {
   md << "## 5. Improvement of FSMC-PSO (Table 4, lower half), 100 · (baseline − FSMC) / baseline\n\n";
   md << "\"printed\" = the paper's table; \"recomp.\" = recomputed from the paper's Table 4 (flags printing slips); "
         "\"ours/T3\" = our FSMC-PSO vs the baseline with the paper's Table 3 parameters; \"ours/ours\" = vs our PSO "
         "re-tuning (for SMC both are the hand-tuned Table 3 gains). Data: `improvements.csv`.\n\n";
   md << "| index | ch | vs SMC printed | recomp. | ours | vs SMC-PSO printed | recomp. | ours/T3 | ours/ours | vs STA-PSO "
         "printed | recomp. | ours/T3 | ours/ours |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  std::vector<std::string> slips;
   for (int i = 0; i < 5; ++i)
     for (int c = 0; c < 3; ++c) {
       md << "| " << kIdx[i] << " | " << kChPretty[c];
       for (const char* v : {"SMC", "SMC-PSO", "STA-PSO"}) {
-        const double printed_v = d.impr(v, i, c, "paper_printed"), recomputed = d.impr(v, i, c, "paper_recomputed");
-        // What rounding allows: Table 4 is printed to 4 decimals (±5e-5 on baseline b and FSMC f),
-        // the improvements to 2 decimals (1 for STA-PSO).
-        const double b = d.t4(std::string(v) == "SMC" ? "paper-smc" : (std::string(v) == "SMC-PSO" ? "paper-smc-pso" : "paper-sta-pso"), i, c, "paper");
-        const double f = d.t4("fsmc-pso", i, c, "paper");
-        const double tol = 100.0 * (5e-5 * f / (b * b) + 5e-5 / b) + (std::string(v) == "STA-PSO" ? 0.05 : 0.005) + 1e-9;
-        if (std::abs(printed_v - recomputed) > tol)
-          slips.push_back(std::string(kIdx[i]) + " " + kChPretty[c] + " vs " + v + ": printed " +
-                          fmt("%.2f", printed_v) + ", from Table 4 " + fmt("%.3f", recomputed) + " ± " +
-                          fmt("%.3f", tol));
-        md << " | " << fmt("%.2f", printed_v) << " | " << fmt("%.2f", recomputed) << " | "
+        md << " | " << fmt("%.2f", d.impr(v, i, c, "paper_printed")) << " | "
+           << fmt("%.2f", d.impr(v, i, c, "paper_recomputed")) << " | "
            << fmt("%.1f", d.impr(v, i, c, "ours_vs_table3"));
         if (std::string(v) != "SMC") md << " | " << fmt("%.1f", d.impr(v, i, c, "ours_vs_ours"));
       }
@@ -750,8 +827,11 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   md << "\nPrinted improvements that differ from the paper's own Table 4 by more than the rounding of both "
         "tables allows (Table 4 to 4 decimals, the improvements to 2, or 1 for STA-PSO; the ± is that allowance): "
      << join(slips) << ". These are slips of a few hundredths of a point, harmless to the argument.\n\n";
+}
 
-  // ---- PSO runs
+// ---- 6. PSO runs
+
+void write_pso_runs(std::ostream& md, const Data& d, const std::vector<Figure>& figs) {
   md << "## 6. PSO runs: found cost vs validated cost (Fig. 5)\n\n";
   md << "The objective is rugged (docs/indices.md): a found optimum can be a lucky point of the chattering band. "
         "\"found\" = best evaluated O; \"re-simulated\" = O of `simulate --params params/<set>.json` (must be equal); "
@@ -770,17 +850,14 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   }
   md << "\nThe paper's Fig. 5 (described in its text): FSMC-PSO from ≈51 to ≈36, STA-PSO from ≈15 to below 2, SMC-PSO "
         "from ≈13 to ≈3.5.\n\n";
-  md << fig("fig05_pso_convergence");
+  md << figure_md(figs, "fig05_pso_convergence");
+}
 
-  // ---- Figures
-  md << "## 7. Time responses and robustness (Figs. 8–14)\n\n";
-  md << "Figures 8–13 show SMC with the Table 3 gains and our three PSO tunings (the comparable set); a second Fig. 8 "
-        "uses the paper's printed Table 3 parameters. All traces are in `traces/` (every "
-     << run["trace_every"].get<int>() << "th step, and `*_zoom.csv` at every step over a short window).\n\n";
-  for (const char* f : {"fig08_xy", "fig08_xy_table3", "fig09_fsmc_gains", "fig10_pose", "fig11_error",
-                        "fig12_velocity", "fig13_control", "fig13_control_zoom"})
-    md << fig(f);
+// ---- 7. Time responses and robustness
 
+// The robustness statistics over the noise levels, and the Fig. 14 panels.
+void write_robustness(std::ostream& md, const Data& d, const std::vector<Figure>& figs) {
+  const json& run = d.run;
   md << "### Robustness (Fig. 14)\n\n";
   md << "Each controller × d1…d6 × " << run["robustness"]["seeds"].get<int>()
      << " seeds. Mean ± standard deviation of the ITAE sum (data: `robustness_summary.csv`, every run in "
@@ -818,194 +895,236 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
     }
     md << "\n";
   }
-  md << "\n" << fig("fig14_robustness") << fig("fig14_xy_noise") << fig("fig14_ey_noise");
+  md << "\n" << figure_md(figs, "fig14_robustness") << figure_md(figs, "fig14_xy_noise")
+     << figure_md(figs, "fig14_ey_noise");
+}
 
-  // ---- Inconsistencies
-  md << "## 8. The paper's inconsistencies (docs/paper_discrepancies.md), with our numbers\n\n";
-  // 1
-  {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& id : printed)
-      for (int c = 0; c < 3; ++c) {
-        const double r = d.t4(id, 2, c, "paper") / std::pow(d.t4(id, 4, c, "paper"), 2);
-        lo = std::min(lo, r);
-        hi = std::max(hi, r);
-      }
+void write_time_responses(std::ostream& md, const Data& d, const std::vector<Figure>& figs) {
+  const json& run = d.run;
+  md << "## 7. Time responses and robustness (Figs. 8–14)\n\n";
+  md << "Figures 8–13 show SMC with the Table 3 gains and our three PSO tunings (the comparable set); a second Fig. 8 "
+        "uses the paper's printed Table 3 parameters. All traces are in `traces/` (every "
+     << run["trace_every"].get<int>() << "th step, and `*_zoom.csv` at every step over a short window).\n\n";
+  for (const char* f : {"fig08_xy", "fig08_xy_table3", "fig09_fsmc_gains", "fig10_pose", "fig11_error",
+                        "fig12_velocity", "fig13_control", "fig13_control_zoom"})
+    md << figure_md(figs, f);
+  write_robustness(md, d, figs);
+}
+
+// ---- 8. The paper's inconsistencies, one function per item
+
+// Item 1: Table 4 looks computed over 20 s, not the stated 40 s.
+void write_horizon_item(std::ostream& md, const Data& d) {
+  const double T = horizon_s(d);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& id : kPrinted)
     for (int c = 0; c < 3; ++c) {
-      const double r = d.t4("fsmc-pso", 2, c, "paper") / std::pow(d.t4("fsmc-pso", 4, c, "paper"), 2);
+      const double r = d.t4(id, 2, c, "paper") / std::pow(d.t4(id, 4, c, "paper"), 2);
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
-    double olo = INFINITY, ohi = -INFINITY, tlo = INFINITY, thi = -INFINITY;
-    for (const auto& id : kAll)
-      for (int c = 0; c < 3; ++c) {
-        const double r = d.t4(id, 2, c) / std::pow(d.t4(id, 4, c), 2);
-        olo = std::min(olo, r);
-        ohi = std::max(ohi, r);
-        const double r20 = d.h20v(id, 2, c, "ours_20s") / std::pow(d.h20v(id, 4, c, "ours_20s"), 2);
-        tlo = std::min(tlo, r20);
-        thi = std::max(thi, r20);
-      }
-    md << "1. **Table 4 looks computed over 20 s, not the stated 40 s.** ISE / RMSE² equals the averaging time. In the "
-          "paper's Table 4 it lies in ["
-       << fmt("%.2f", lo) << ", " << fmt("%.2f", hi) << "] s over the 12 (controller, channel) pairs; in ours it is ["
-       << fmt("%.2f", olo) << ", " << fmt("%.2f", ohi) << "] s over " << fmt("%g", T) << " s and [" << fmt("%.2f", tlo)
-       << ", " << fmt("%.2f", thi) << "] s when we stop at 20 s. Our indices at 20 s beside the paper's "
-                                      "(data: `horizon_20s.csv`):\n\n";
-    md << "   | set | ITAE sum (" << fmt("%g", T) << " s) | ITAE sum (20 s) | paper | mean abs. deviation of the 15 cells, "
-       << fmt("%g", T) << " s | same, 20 s |\n   |---|---:|---:|---:|---:|---:|\n";
-    for (const auto& id : kAll) {
-      double s_full = 0, s20 = 0, dev_full = 0, dev20 = 0;
-      for (int c = 0; c < 3; ++c) {
-        s_full += d.h20v(id, 1, c, "ours_full_horizon");
-        s20 += d.h20v(id, 1, c, "ours_20s");
-      }
-      for (int i = 0; i < 5; ++i)
-        for (int c = 0; c < 3; ++c) {
-          dev_full += std::abs(d.h20v(id, i, c, "rel_dev_full_horizon")) / 15.0;
-          dev20 += std::abs(d.h20v(id, i, c, "rel_dev_20s")) / 15.0;
-        }
-      md << "   | " << d.set(id).label << " | " << f4(s_full) << " | " << f4(s20) << " | "
-         << f4(d.set_num(id, "paper_itae_sum")) << " | " << fmt("%.0f %%", 100 * dev_full) << " | "
-         << fmt("%.0f %%", 100 * dev20) << " |\n";
+  for (int c = 0; c < 3; ++c) {
+    const double r = d.t4("fsmc-pso", 2, c, "paper") / std::pow(d.t4("fsmc-pso", 4, c, "paper"), 2);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  double olo = INFINITY, ohi = -INFINITY, tlo = INFINITY, thi = -INFINITY;
+  for (const auto& id : kAll)
+    for (int c = 0; c < 3; ++c) {
+      const double r = d.t4(id, 2, c) / std::pow(d.t4(id, 4, c), 2);
+      olo = std::min(olo, r);
+      ohi = std::max(ohi, r);
+      const double r20 = d.h20v(id, 2, c, "ours_20s") / std::pow(d.h20v(id, 4, c, "ours_20s"), 2);
+      tlo = std::min(tlo, r20);
+      thi = std::max(thi, r20);
     }
-    md << "\n   Per cell at 20 s (ours / paper) for the y channel, where most of the error is:\n\n   | set |";
-    for (int i = 0; i < 5; ++i) md << " " << kIdx[i] << " y |";
-    md << "\n   |---|---:|---:|---:|---:|---:|\n";
-    for (const auto& id : kAll) {
-      md << "   | " << d.set(id).label << " |";
-      for (int i = 0; i < 5; ++i)
-        md << " " << f4(d.h20v(id, i, 1, "ours_20s")) << " / " << f4(d.h20v(id, i, 1, "paper")) << " |";
-      md << "\n";
+  md << "1. **Table 4 looks computed over 20 s, not the stated 40 s.** ISE / RMSE² equals the averaging time. In the "
+        "paper's Table 4 it lies in ["
+     << fmt("%.2f", lo) << ", " << fmt("%.2f", hi) << "] s over the 12 (controller, channel) pairs; in ours it is ["
+     << fmt("%.2f", olo) << ", " << fmt("%.2f", ohi) << "] s over " << fmt("%g", T) << " s and [" << fmt("%.2f", tlo)
+     << ", " << fmt("%.2f", thi) << "] s when we stop at 20 s. Our indices at 20 s beside the paper's "
+                                    "(data: `horizon_20s.csv`):\n\n";
+  md << "   | set | ITAE sum (" << fmt("%g", T) << " s) | ITAE sum (20 s) | paper | mean abs. deviation of the 15 cells, "
+     << fmt("%g", T) << " s | same, 20 s |\n   |---|---:|---:|---:|---:|---:|\n";
+  for (const auto& id : kAll) {
+    double s_full = 0, s20 = 0, dev_full = 0, dev20 = 0;
+    for (int c = 0; c < 3; ++c) {
+      s_full += d.h20v(id, 1, c, "ours_full_horizon");
+      s20 += d.h20v(id, 1, c, "ours_20s");
     }
+    for (int i = 0; i < 5; ++i)
+      for (int c = 0; c < 3; ++c) {
+        dev_full += std::abs(d.h20v(id, i, c, "rel_dev_full_horizon")) / 15.0;
+        dev20 += std::abs(d.h20v(id, i, c, "rel_dev_20s")) / 15.0;
+      }
+    md << "   | " << d.set(id).label << " | " << f4(s_full) << " | " << f4(s20) << " | "
+       << f4(d.set_num(id, "paper_itae_sum")) << " | " << fmt("%.0f %%", 100 * dev_full) << " | "
+       << fmt("%.0f %%", 100 * dev20) << " |\n";
+  }
+  md << "\n   Per cell at 20 s (ours / paper) for the y channel, where most of the error is:\n\n   | set |";
+  for (int i = 0; i < 5; ++i) md << " " << kIdx[i] << " y |";
+  md << "\n   |---|---:|---:|---:|---:|---:|\n";
+  for (const auto& id : kAll) {
+    md << "   | " << d.set(id).label << " |";
+    for (int i = 0; i < 5; ++i)
+      md << " " << f4(d.h20v(id, i, 1, "ours_20s")) << " / " << f4(d.h20v(id, i, 1, "paper")) << " |";
     md << "\n";
   }
-  // 2
-  {
-    const auto& f5 = d.tuning;
-    md << "2. **Fig. 5's final costs do not equal Table 4's ITAE sums.** Paper: Fig. 5 ends near 36 (FSMC-PSO), 3.5 "
-          "(SMC-PSO) and below 2 (STA-PSO), Table 4 sums are "
-       << f4(d.paper_sum("FSMC-PSO")) << ", " << f4(d.paper_sum("SMC-PSO")) << ", " << f4(d.paper_sum("STA-PSO"))
-       << ". Ours, by construction the same number: FSMC-PSO final PSO cost " << f4(f5.at("fsmc")["best_cost"].get<double>())
-       << " = re-simulated sum " << f4(d.set_num("fsmc-pso", "itae_sum")) << "; SMC-PSO "
-       << f4(f5.at("smc")["best_cost"].get<double>()) << " = " << f4(d.set_num("smc-pso", "itae_sum")) << "; STA-PSO "
-       << f4(f5.at("sta")["best_cost"].get<double>()) << " = " << f4(d.set_num("sta-pso", "itae_sum"))
-       << ". The paper's Table 3 parameters give here: SMC-PSO " << f4(d.set_num("paper-smc-pso", "itae_sum"))
-       << ", STA-PSO " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " (and "
-       << f4(d.h20v("paper-smc-pso", 1, 0, "ours_20s") + d.h20v("paper-smc-pso", 1, 1, "ours_20s") +
-             d.h20v("paper-smc-pso", 1, 2, "ours_20s"))
-       << ", "
-       << f4(d.h20v("paper-sta-pso", 1, 0, "ours_20s") + d.h20v("paper-sta-pso", 1, 1, "ours_20s") +
-             d.h20v("paper-sta-pso", 1, 2, "ours_20s"))
-       << " over 20 s) — neither matches both the figure and the table.\n\n";
-  }
-  // 3
-  {
-    std::vector<std::string> out_rows;
-    for (std::size_t r = 0; r < d.bounds.size(); ++r)
-      if (d.bounds.cell(r, "outside") == "1")
-        out_rows.push_back(d.bounds.cell(r, "set") + " " + d.bounds.cell(r, "parameter") + " = " +
-                           fmt("%.4f", d.bounds.number(r, "value")) + " (bounds [" +
-                           fmt("%g", d.bounds.number(r, "lower")) + ", " + fmt("%g", d.bounds.number(r, "upper")) + "])");
-    md << "3. **Table 3's PSO results lie outside the printed PSO bounds.** Outside here: " << join(out_rows)
-       << ". Our PSO runs respect the bounds (every coordinate is clamped). Effect of the violation, ITAE sum with "
-          "the printed values vs the same values clamped into the bounds: SMC-PSO "
-       << f4(d.set_num("paper-smc-pso", "itae_sum")) << " vs " << f4(d.set_num("paper-smc-pso", "itae_sum_clamped_to_bounds"))
-       << ", STA-PSO " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " vs "
-       << f4(d.set_num("paper-sta-pso", "itae_sum_clamped_to_bounds")) << ".\n\n";
-  }
-  // 4
-  {
-    bool smc_inside = true;
-    for (std::size_t r = 0; r < d.bounds.size(); ++r)
-      if (d.bounds.cell(r, "set") == "paper-smc" && d.bounds.cell(r, "outside") == "1") smc_inside = false;
-    md << "4. **Table 4's SMC-PSO is worse than hand-tuned SMC although PSO minimised exactly that sum.** Paper: "
-       << f4(d.paper_sum("SMC-PSO")) << " vs " << f4(d.paper_sum("SMC")) << ". The hand-tuned gains lie "
-       << (smc_inside ? "inside" : "OUTSIDE") << " the SMC-PSO bounds, so a working PSO can always match them. Ours: "
-          "the paper's SMC-PSO parameters give "
-       << f4(d.set_num("paper-smc-pso", "itae_sum")) << " vs SMC (Table 3) " << f4(d.set_num("paper-smc", "itae_sum"))
-       << "; our PSO re-tuning gives " << f4(d.set_num("smc-pso", "itae_sum")) << " (validated "
-       << f4(d.set_num("smc-pso", "validated_mean")) << " ± " << f4(d.set_num("smc-pso", "validated_stddev"))
-       << "), " << (d.set_num("smc-pso", "itae_sum") < d.set_num("paper-smc", "itae_sum") ? "better" : "NOT better")
-       << " than the hand-tuned SMC.\n\n";
-  }
-  // 5
-  {
-    md << "5. **\"86.58 % ITAE reduction compared to classical SMC\" is the x-channel figure vs SMC-PSO.** Recomputed "
-          "from the paper's Table 4: ITAE x vs SMC-PSO "
-       << pct_plain(d.impr("SMC-PSO", 1, 0, "paper_recomputed")) << ", vs SMC " << pct_plain(d.impr("SMC", 1, 0, "paper_recomputed"))
-       << " (x), " << pct_plain(d.impr("SMC", 1, 1, "paper_recomputed")) << " (y), "
-       << pct_plain(d.impr("SMC", 1, 2, "paper_recomputed")) << " (ψ). Ours (FSMC-PSO ours): vs SMC "
-       << pct_plain(d.impr("SMC", 1, 0, "ours_vs_ours")) << " / " << pct_plain(d.impr("SMC", 1, 1, "ours_vs_ours"))
-       << " / " << pct_plain(d.impr("SMC", 1, 2, "ours_vs_ours")) << " (x / y / ψ); vs our SMC-PSO "
-       << pct_plain(d.impr("SMC-PSO", 1, 0, "ours_vs_ours")) << " / " << pct_plain(d.impr("SMC-PSO", 1, 1, "ours_vs_ours"))
-       << " / " << pct_plain(d.impr("SMC-PSO", 1, 2, "ours_vs_ours")) << "; vs the paper's SMC-PSO parameters "
-       << pct_plain(d.impr("SMC-PSO", 1, 0, "ours_vs_table3")) << " / "
-       << pct_plain(d.impr("SMC-PSO", 1, 1, "ours_vs_table3")) << " / "
-       << pct_plain(d.impr("SMC-PSO", 1, 2, "ours_vs_table3")) << ". (The \"73.53 % ITSE\" figure is ITSE ψ vs SMC: "
-       << pct_plain(d.impr("SMC", 3, 2, "paper_recomputed")) << " recomputed.)\n\n";
-  }
-  // 6
-  {
-    const std::size_t pi = d.integral.find({{"surface", "proportional"}}), ii = d.integral.find({{"surface", "integral"}});
-    md << "6. **The printed integral sliding surface cannot converge.** SMC with the Table 3 gains, s = ė + Λ∫e "
-          "(`surface = integral`) vs s = ė + Λe: ITAE sum "
-       << f4(d.integral.number(ii, "itae_sum")) << " vs " << f4(d.integral.number(pi, "itae_sum")) << "; RMSE y "
-       << f4(d.integral.number(ii, "RMSE_y")) << " m vs " << f4(d.integral.number(pi, "RMSE_y")) << " m; mean |e_y| over "
-                                                                                                  "the last quarter of the run "
-       << f4(d.integral.number(ii, "mean_abs_error_y_last_quarter_m")) << " m vs "
-       << f4(d.integral.number(pi, "mean_abs_error_y_last_quarter_m")) << " m; |e_y(T)| "
-       << f4(d.integral.number(ii, "final_abs_error_y_m")) << " m vs " << f4(d.integral.number(pi, "final_abs_error_y_m"))
-       << " m (data: `integral_surface.csv`, trace `traces/paper-smc_integral_surface.csv`). The paper's Table 4 "
-          "SMC row (RMSE y "
-       << f4(d.t4("paper-smc", 4, 1, "paper")) << " m) is close to the proportional surface, not the printed one.\n\n";
-  }
-  // Observed: step refinement
-  {
-    md << "7. **Observed property: at h = 1 ms much of the ITAE is the discretisation chattering band.** ITAE sum "
-          "vs step (data: `step_refinement.csv`):\n\n   | set |";
-    std::vector<std::string> hs;
-    for (std::size_t r = 0; r < d.steps.size(); ++r)
-      if (d.steps.cell(r, "set") == "paper-smc") hs.push_back(d.steps.cell(r, "step_s"));
-    for (const auto& hv : hs) md << " h = " << fmt("%g", std::stod(hv)) << " s |";
-    md << "\n   |---|";
-    for (std::size_t k = 0; k < hs.size(); ++k) md << "---:|";
-    md << "\n";
-    for (const auto& id : kAll) {
-      md << "   | " << d.set(id).label << " |";
-      for (const auto& hv : hs) {
-        const std::size_t r = d.steps.find({{"set", id}, {"step_s", hv}});
-        md << " " << f4(d.steps.number(r, "itae_sum")) << " |";
-      }
-      md << "\n";
-    }
-    md << "\n   SMC (Table 3), per channel at each step: ";
+  md << "\n";
+}
+
+// Item 2: Fig. 5's final costs do not equal Table 4's ITAE sums.
+void write_fig5_cost_item(std::ostream& md, const Data& d) {
+  const auto& f5 = d.tuning;
+  md << "2. **Fig. 5's final costs do not equal Table 4's ITAE sums.** Paper: Fig. 5 ends near 36 (FSMC-PSO), 3.5 "
+        "(SMC-PSO) and below 2 (STA-PSO), Table 4 sums are "
+     << f4(d.paper_sum("FSMC-PSO")) << ", " << f4(d.paper_sum("SMC-PSO")) << ", " << f4(d.paper_sum("STA-PSO"))
+     << ". Ours, by construction the same number: FSMC-PSO final PSO cost " << f4(f5.at("fsmc")["best_cost"].get<double>())
+     << " = re-simulated sum " << f4(d.set_num("fsmc-pso", "itae_sum")) << "; SMC-PSO "
+     << f4(f5.at("smc")["best_cost"].get<double>()) << " = " << f4(d.set_num("smc-pso", "itae_sum")) << "; STA-PSO "
+     << f4(f5.at("sta")["best_cost"].get<double>()) << " = " << f4(d.set_num("sta-pso", "itae_sum"))
+     << ". The paper's Table 3 parameters give here: SMC-PSO " << f4(d.set_num("paper-smc-pso", "itae_sum"))
+     << ", STA-PSO " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " (and "
+     << f4(d.h20v("paper-smc-pso", 1, 0, "ours_20s") + d.h20v("paper-smc-pso", 1, 1, "ours_20s") +
+           d.h20v("paper-smc-pso", 1, 2, "ours_20s"))
+     << ", "
+     << f4(d.h20v("paper-sta-pso", 1, 0, "ours_20s") + d.h20v("paper-sta-pso", 1, 1, "ours_20s") +
+           d.h20v("paper-sta-pso", 1, 2, "ours_20s"))
+     << " over 20 s) — neither matches both the figure and the table.\n\n";
+}
+
+// Item 3: Table 3's PSO results lie outside the printed PSO bounds.
+void write_bounds_item(std::ostream& md, const Data& d) {
+  std::vector<std::string> out_rows;
+  for (std::size_t r = 0; r < d.bounds.size(); ++r)
+    if (d.bounds.cell(r, "outside") == "1")
+      out_rows.push_back(d.bounds.cell(r, "set") + " " + d.bounds.cell(r, "parameter") + " = " +
+                         fmt("%.4f", d.bounds.number(r, "value")) + " (bounds [" +
+                         fmt("%g", d.bounds.number(r, "lower")) + ", " + fmt("%g", d.bounds.number(r, "upper")) + "])");
+  md << "3. **Table 3's PSO results lie outside the printed PSO bounds.** Outside here: " << join(out_rows)
+     << ". Our PSO runs respect the bounds (every coordinate is clamped). Effect of the violation, ITAE sum with "
+        "the printed values vs the same values clamped into the bounds: SMC-PSO "
+     << f4(d.set_num("paper-smc-pso", "itae_sum")) << " vs " << f4(d.set_num("paper-smc-pso", "itae_sum_clamped_to_bounds"))
+     << ", STA-PSO " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " vs "
+     << f4(d.set_num("paper-sta-pso", "itae_sum_clamped_to_bounds")) << ".\n\n";
+}
+
+// Item 4: Table 4's SMC-PSO is worse than hand-tuned SMC.
+void write_smc_pso_item(std::ostream& md, const Data& d) {
+  bool smc_inside = true;
+  for (std::size_t r = 0; r < d.bounds.size(); ++r)
+    if (d.bounds.cell(r, "set") == "paper-smc" && d.bounds.cell(r, "outside") == "1") smc_inside = false;
+  md << "4. **Table 4's SMC-PSO is worse than hand-tuned SMC although PSO minimised exactly that sum.** Paper: "
+     << f4(d.paper_sum("SMC-PSO")) << " vs " << f4(d.paper_sum("SMC")) << ". The hand-tuned gains lie "
+     << (smc_inside ? "inside" : "OUTSIDE") << " the SMC-PSO bounds, so a working PSO can always match them. Ours: "
+        "the paper's SMC-PSO parameters give "
+     << f4(d.set_num("paper-smc-pso", "itae_sum")) << " vs SMC (Table 3) " << f4(d.set_num("paper-smc", "itae_sum"))
+     << "; our PSO re-tuning gives " << f4(d.set_num("smc-pso", "itae_sum")) << " (validated "
+     << f4(d.set_num("smc-pso", "validated_mean")) << " ± " << f4(d.set_num("smc-pso", "validated_stddev"))
+     << "), " << (d.set_num("smc-pso", "itae_sum") < d.set_num("paper-smc", "itae_sum") ? "better" : "NOT better")
+     << " than the hand-tuned SMC.\n\n";
+}
+
+// Item 5: the "86.58 % ITAE reduction" is the x-channel figure vs SMC-PSO.
+void write_improvement_figure_item(std::ostream& md, const Data& d) {
+  md << "5. **\"86.58 % ITAE reduction compared to classical SMC\" is the x-channel figure vs SMC-PSO.** Recomputed "
+        "from the paper's Table 4: ITAE x vs SMC-PSO "
+     << pct_plain(d.impr("SMC-PSO", 1, 0, "paper_recomputed")) << ", vs SMC " << pct_plain(d.impr("SMC", 1, 0, "paper_recomputed"))
+     << " (x), " << pct_plain(d.impr("SMC", 1, 1, "paper_recomputed")) << " (y), "
+     << pct_plain(d.impr("SMC", 1, 2, "paper_recomputed")) << " (ψ). Ours (FSMC-PSO ours): vs SMC "
+     << pct_plain(d.impr("SMC", 1, 0, "ours_vs_ours")) << " / " << pct_plain(d.impr("SMC", 1, 1, "ours_vs_ours"))
+     << " / " << pct_plain(d.impr("SMC", 1, 2, "ours_vs_ours")) << " (x / y / ψ); vs our SMC-PSO "
+     << pct_plain(d.impr("SMC-PSO", 1, 0, "ours_vs_ours")) << " / " << pct_plain(d.impr("SMC-PSO", 1, 1, "ours_vs_ours"))
+     << " / " << pct_plain(d.impr("SMC-PSO", 1, 2, "ours_vs_ours")) << "; vs the paper's SMC-PSO parameters "
+     << pct_plain(d.impr("SMC-PSO", 1, 0, "ours_vs_table3")) << " / "
+     << pct_plain(d.impr("SMC-PSO", 1, 1, "ours_vs_table3")) << " / "
+     << pct_plain(d.impr("SMC-PSO", 1, 2, "ours_vs_table3")) << ". (The \"73.53 % ITSE\" figure is ITSE ψ vs SMC: "
+     << pct_plain(d.impr("SMC", 3, 2, "paper_recomputed")) << " recomputed.)\n\n";
+}
+
+// Item 6: the printed integral sliding surface cannot converge.
+void write_integral_surface_item(std::ostream& md, const Data& d) {
+  const std::size_t pi = d.integral.find({{"surface", "proportional"}}), ii = d.integral.find({{"surface", "integral"}});
+  md << "6. **The printed integral sliding surface cannot converge.** SMC with the Table 3 gains, s = ė + Λ∫e "
+        "(`surface = integral`) vs s = ė + Λe: ITAE sum "
+     << f4(d.integral.number(ii, "itae_sum")) << " vs " << f4(d.integral.number(pi, "itae_sum")) << "; RMSE y "
+     << f4(d.integral.number(ii, "RMSE_y")) << " m vs " << f4(d.integral.number(pi, "RMSE_y")) << " m; mean |e_y| over "
+                                                                                                "the last quarter of the run "
+     << f4(d.integral.number(ii, "mean_abs_error_y_last_quarter_m")) << " m vs "
+     << f4(d.integral.number(pi, "mean_abs_error_y_last_quarter_m")) << " m; |e_y(T)| "
+     << f4(d.integral.number(ii, "final_abs_error_y_m")) << " m vs " << f4(d.integral.number(pi, "final_abs_error_y_m"))
+     << " m (data: `integral_surface.csv`, trace `traces/paper-smc_integral_surface.csv`). The paper's Table 4 "
+        "SMC row (RMSE y "
+     << f4(d.t4("paper-smc", 4, 1, "paper")) << " m) is close to the proportional surface, not the printed one.\n\n";
+}
+
+// Item 7: at h = 1 ms much of the ITAE is the discretisation chattering band.
+void write_step_refinement_item(std::ostream& md, const Data& d, const std::vector<Figure>& figs) {
+  const double h = step_s(d);
+  md << "7. **Observed property: at h = 1 ms much of the ITAE is the discretisation chattering band.** ITAE sum "
+        "vs step (data: `step_refinement.csv`):\n\n   | set |";
+  std::vector<std::string> hs;
+  for (std::size_t r = 0; r < d.steps.size(); ++r)
+    if (d.steps.cell(r, "set") == "paper-smc") hs.push_back(d.steps.cell(r, "step_s"));
+  for (const auto& hv : hs) md << " h = " << fmt("%g", std::stod(hv)) << " s |";
+  md << "\n   |---|";
+  for (std::size_t k = 0; k < hs.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const auto& id : kAll) {
+    md << "   | " << d.set(id).label << " |";
     for (const auto& hv : hs) {
-      const std::size_t r = d.steps.find({{"set", "paper-smc"}, {"step_s", hv}});
-      md << "h = " << fmt("%g", std::stod(hv)) << ": ITAE x/y/ψ " << f4(d.steps.number(r, "ITAE_x")) << " / "
-         << f4(d.steps.number(r, "ITAE_y")) << " / " << f4(d.steps.number(r, "ITAE_psi")) << " (" << d.steps.cell(r, "steps")
-         << " steps, " << fmt("%.2f s", d.steps.number(r, "wall_time_s")) << "); ";
+      const std::size_t r = d.steps.find({{"set", id}, {"step_s", hv}});
+      md << " " << f4(d.steps.number(r, "itae_sum")) << " |";
     }
-    md << "the PSO tunings were made at h = " << fmt("%g", h) << " s, so part of what they optimise is this band.";
-    // Which sets get worse when the step is halved: tuned into the band of this step.
-    if (hs.size() >= 2) {
-      std::vector<std::string> worse;
-      for (const auto& id : kAll) {
-        const double o1 = d.steps.number(d.steps.find({{"set", id}, {"step_s", hs[0]}}), "itae_sum");
-        const double o2 = d.steps.number(d.steps.find({{"set", id}, {"step_s", hs[1]}}), "itae_sum");
-        if (o2 > o1) worse.push_back(d.set(id).label + " " + f4(o1) + " → " + f4(o2));
-      }
-      md << " Sets whose O gets worse when h is halved from " << fmt("%g", std::stod(hs[0])) << " to "
-         << fmt("%g", std::stod(hs[1])) << " s (so their optimum lives in the " << fmt("%g", std::stod(hs[0]))
-         << " s discretisation band, not in the continuous-time loop): " << join(worse) << ".";
-    }
-    md << "\n\n" << fig("step_refinement");
+    md << "\n";
   }
+  md << "\n   SMC (Table 3), per channel at each step: ";
+  for (const auto& hv : hs) {
+    const std::size_t r = d.steps.find({{"set", "paper-smc"}, {"step_s", hv}});
+    md << "h = " << fmt("%g", std::stod(hv)) << ": ITAE x/y/ψ " << f4(d.steps.number(r, "ITAE_x")) << " / "
+       << f4(d.steps.number(r, "ITAE_y")) << " / " << f4(d.steps.number(r, "ITAE_psi")) << " (" << d.steps.cell(r, "steps")
+       << " steps, " << fmt("%.2f s", d.steps.number(r, "wall_time_s")) << "); ";
+  }
+  md << "the PSO tunings were made at h = " << fmt("%g", h) << " s, so part of what they optimise is this band.";
+  // Which sets get worse when the step is halved: tuned into the band of this step.
+  if (hs.size() >= 2) {
+    std::vector<std::string> worse;
+    for (const auto& id : kAll) {
+      const double o1 = d.steps.number(d.steps.find({{"set", id}, {"step_s", hs[0]}}), "itae_sum");
+      const double o2 = d.steps.number(d.steps.find({{"set", id}, {"step_s", hs[1]}}), "itae_sum");
+      if (o2 > o1) worse.push_back(d.set(id).label + " " + f4(o1) + " → " + f4(o2));
+    }
+    md << " Sets whose O gets worse when h is halved from " << fmt("%g", std::stod(hs[0])) << " to "
+       << fmt("%g", std::stod(hs[1])) << " s (so their optimum lives in the " << fmt("%g", std::stod(hs[0]))
+       << " s discretisation band, not in the continuous-time loop): " << join(worse) << ".";
+  }
+  md << "\n\n" << figure_md(figs, "step_refinement");
+}
+
+// Item 8: the paper's own Table 4 contradicts its "lowest on every index" claim.
+void write_own_table_item(std::ostream& md, const CellWins& in_paper_table4, const std::vector<std::string>& slips) {
   md << "8. **Also found here: the paper's own Table 4 contradicts its \"lowest on every index\" claim** — FSMC-PSO is "
         "not lowest in: "
-     << join(loss_paper) << ". Printed improvement cells that do not follow from its Table 4: " << join(slips)
-     << ".\n\n";
+     << join(in_paper_table4.losses) << ". Printed improvement cells that do not follow from its Table 4: "
+     << join(slips) << ".\n\n";
+}
 
+void write_inconsistencies(std::ostream& md, const Data& d, const std::vector<Figure>& figs,
+                           const CellWins& in_paper_table4, const std::vector<std::string>& slips) {
+  md << "## 8. The paper's inconsistencies (docs/paper_discrepancies.md), with our numbers\n\n";
+  write_horizon_item(md, d);
+  write_fig5_cost_item(md, d);
+  write_bounds_item(md, d);
+  write_smc_pso_item(md, d);
+  write_improvement_figure_item(md, d);
+  write_integral_surface_item(md, d);
+  write_step_refinement_item(md, d, figs);
+  write_own_table_item(md, in_paper_table4, slips);
+}
+
+// ---- 9. Files
+
+void write_files(std::ostream& md) {
   md << "## 9. Files\n\n";
   md << "- `run.json` — settings, scenario, stage times, machine\n";
   md << "- `params/*.json` — every parameter set (simulate --params)\n";
@@ -1016,6 +1135,22 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
         "`fig05_pso_convergence.csv`\n";
   md << "- `traces/*.csv`, `robust_paths/*.csv` — the data of the figures; `figures/*.png` with their gnuplot "
         "scripts `figures/*.gp`\n";
+}
+
+void build_markdown(const Data& d, const std::vector<Figure>& figs) {
+  const CellWins in_paper_table4 = fsmc_wins_in_paper_table4(d);
+  const std::vector<std::string> slips = improvement_slips(d);
+  std::ostringstream md;
+  write_run_overview(md, d);
+  write_verdict(md, d, in_paper_table4);
+  write_scenario_choices(md, d);
+  write_parameter_sets(md, d);
+  write_table4(md, d);
+  write_improvements(md, d, slips);
+  write_pso_runs(md, d, figs);
+  write_time_responses(md, d, figs);
+  write_inconsistencies(md, d, figs, in_paper_table4, slips);
+  write_files(md);
   write_file_atomically(d.dir / "reproduction.md", md.str());
 }
 
