@@ -6,7 +6,7 @@ set termoption noenhanced
 set grid
 set key outside right top
 set datafile missing ''
-set title 'STA: O along each parameter around the winning theta (nlopt:GN_CRS2_LM seed 2)'
+set title 'STA: O along each parameter around the best theta (pso seed 2)'
 set xlabel 'parameter change (%)'
 set ylabel 'change of O (%)'
 plot '../tables/slice_sta.csv' skip 1 using ($2==0 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 1 title 'lambda_x', '../tables/slice_sta.csv' skip 1 using ($2==1 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 2 title 'lambda_y', '../tables/slice_sta.csv' skip 1 using ($2==2 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 3 title 'lambda_psi', '../tables/slice_sta.csv' skip 1 using ($2==3 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 4 title 'k1_x', '../tables/slice_sta.csv' skip 1 using ($2==4 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 5 title 'k1_y', '../tables/slice_sta.csv' skip 1 using ($2==5 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 6 title 'k1_psi', '../tables/slice_sta.csv' skip 1 using ($2==6 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 7 title 'k2_x', '../tables/slice_sta.csv' skip 1 using ($2==7 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 8 title 'k2_y', '../tables/slice_sta.csv' skip 1 using ($2==8 ? 100*$3 : 1/0):(100*$6) with linespoints pt 7 ps 0.4 lw 1 lc 9 title 'k2_psi'

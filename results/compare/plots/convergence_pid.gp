@@ -1,0 +1,13 @@
+set terminal pngcairo size 1000,600 font 'Sans,10'
+set output 'convergence_pid.png.tmp.png'
+set datafile separator ','
+set key noautotitle
+set termoption noenhanced
+set logscale xy
+set grid
+set key outside right top
+set title 'PID: best-so-far O vs evaluations (median, IQR band over seeds)'
+set xlabel 'objective evaluations'
+set ylabel 'best-so-far ITAE sum'
+plot '../tables/curve_pid_pso.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 1 notitle, '../tables/curve_pid_pso.csv' skip 1 using 1:2 with lines lw 2 lc 1 title 'pso', '../tables/curve_pid_random_search.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 2 notitle, '../tables/curve_pid_random_search.csv' skip 1 using 1:2 with lines lw 2 lc 2 title 'random_search', '../tables/curve_pid_nlopt_GN_CRS2_LM.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 3 notitle, '../tables/curve_pid_nlopt_GN_CRS2_LM.csv' skip 1 using 1:2 with lines lw 2 lc 3 title 'nlopt:GN_CRS2_LM', '../tables/curve_pid_nlopt_GN_DIRECT_L.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 4 notitle, '../tables/curve_pid_nlopt_GN_DIRECT_L.csv' skip 1 using 1:2 with lines lw 2 lc 4 title 'nlopt:GN_DIRECT_L (det.)', '../tables/curve_pid_nlopt_LN_BOBYQA.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 5 notitle, '../tables/curve_pid_nlopt_LN_BOBYQA.csv' skip 1 using 1:2 with lines lw 2 lc 5 title 'nlopt:LN_BOBYQA (det.)', '../tables/curve_pid_nlopt_LN_SBPLX.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 6 notitle, '../tables/curve_pid_nlopt_LN_SBPLX.csv' skip 1 using 1:2 with lines lw 2 lc 6 title 'nlopt:LN_SBPLX (det.)', '../tables/curve_pid_nlopt_LN_NELDERMEAD.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 7 notitle, '../tables/curve_pid_nlopt_LN_NELDERMEAD.csv' skip 1 using 1:2 with lines lw 2 lc 7 title 'nlopt:LN_NELDERMEAD (det.)', '../tables/curve_pid_ceres_trust_region_numeric.csv' skip 1 using 1:3:4 with filledcurves fs transparent solid 0.12 noborder lc 8 notitle, '../tables/curve_pid_ceres_trust_region_numeric.csv' skip 1 using 1:2 with lines lw 2 lc 8 title 'ceres:trust_region_numeric (det.)'
+unset output
