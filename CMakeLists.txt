@@ -45,7 +45,7 @@ endif()
 # ---------------------------------------------------------------------------------------
 # One target per layer, explicit sources, each linking only the layers below it
 # (tests/layering_test.py checks the #include lines against the same order).
-#   support → paper → plant → controllers → closed_loop → objectives → experiments
+#   support → paper → plant → controllers → closed_loop → objectives → problems → experiments
 #   → reports → cli;  tuners depends on support only.
 # ---------------------------------------------------------------------------------------
 set(AUVTUNE_INCLUDE_DIR "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/auvtune>")
@@ -84,12 +84,14 @@ auvtune_layer(tuners
 auvtune_layer(objectives
   SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp
   DEPS auvtune_closed_loop auvtune_tuners Ceres::ceres)
+# problems/: suites of (family × scenario class × objective) with seeded instances.
+auvtune_layer(problems SOURCES problems/problem.cpp DEPS auvtune_objectives)
 # experiments/: tuning runs, tournaments, reproduction studies; write CSV/JSON.
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
           experiments/reproduce_run.cpp experiments/parameters_io.cpp
           experiments/landscape_slice.cpp
-  DEPS auvtune_objectives nlohmann_json::nlohmann_json)
+  DEPS auvtune_problems nlohmann_json::nlohmann_json)
 if(MPI_CXX_FOUND)
   target_link_libraries(auvtune_experiments PUBLIC MPI::MPI_CXX)
   target_compile_definitions(auvtune_experiments PUBLIC AUVTUNE_HAVE_MPI=1)
@@ -101,7 +103,7 @@ auvtune_layer(reports
 # cli/: the auvtune command.
 auvtune_layer(cli
   SOURCES cli/cli.cpp cli/simulate_command.cpp cli/tune_command.cpp cli/compare_command.cpp
-          cli/reproduce_command.cpp
+          cli/reproduce_command.cpp cli/problems_command.cpp
   DEPS auvtune_reports CLI11::CLI11)
 target_compile_definitions(auvtune_cli PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
 
@@ -115,11 +117,15 @@ foreach(f ${AUVTUNE_PAPER_FILES})
   configure_file(${f} ${PROJECT_BINARY_DIR}/share/auvtune/${f} COPYONLY)
 endforeach()
 configure_file(scenarios/paper.toml ${PROJECT_BINARY_DIR}/share/auvtune/scenarios/paper.toml COPYONLY)
+set(AUVTUNE_SUITE_FILES suites/paper.toml suites/realistic.toml)
+foreach(f ${AUVTUNE_SUITE_FILES})
+  configure_file(${f} ${PROJECT_BINARY_DIR}/share/auvtune/${f} COPYONLY)
+endforeach()
 
 # ---------------------------------------------------------------------------------------
 # Install: libraries, headers, the CLI, the data; an exported auvtune:: package.
 # ---------------------------------------------------------------------------------------
-set(AUVTUNE_LAYERS support paper controllers closed_loop tuners objectives experiments reports cli)
+set(AUVTUNE_LAYERS support paper controllers closed_loop tuners objectives problems experiments reports cli)
 set(AUVTUNE_TARGETS)
 foreach(layer ${AUVTUNE_LAYERS})
   list(APPEND AUVTUNE_TARGETS auvtune_${layer})
@@ -127,12 +133,13 @@ endforeach()
 install(TARGETS ${AUVTUNE_TARGETS} EXPORT auvtuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS auvtune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir support paper plant controllers closed_loop tuners objectives experiments reports cli)
+foreach(dir support paper plant controllers closed_loop tuners objectives problems experiments reports cli)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/auvtune/${dir}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(FILES ${AUVTUNE_PAPER_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/paper)
 install(FILES scenarios/paper.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/scenarios)
+install(FILES ${AUVTUNE_SUITE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/suites)
 install(EXPORT auvtuneTargets NAMESPACE auvtune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
 configure_package_config_file(cmake/auvtuneConfig.cmake.in ${PROJECT_BINARY_DIR}/auvtuneConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)

@@ -1,5 +1,8 @@
 #include "cli/cli.hpp"
 
+#include "closed_loop/scenario_file.hpp"
+#include "problems/problem.hpp"
+
 #include <iostream>
 #include <stdexcept>
 
@@ -12,6 +15,34 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions* options) {
       ->allow_extra_args(false);
 }
 
+void add_target_options(CLI::App* cmd, TargetOptions* options) {
+  cmd->add_option("--controller", options->controller, "controller family: " + controller_family_names())
+      ->capture_default_str();
+  cmd->add_option("--problem", options->problem,
+                  "a suite problem <suite>/<controller> (`auvtune problems` lists them) instead of --controller/--scenario");
+  cmd->add_option("--instance", options->instance, "instance of --problem (1 = the suite's scenario class as written)")
+      ->capture_default_str();
+  add_scenario_options(cmd, &options->scenario);
+}
+
+ResolvedTarget resolve_target(const CLI::App& cmd, const TargetOptions& o) {
+  ResolvedTarget t;
+  if (o.problem.empty()) {
+    if (cmd.count("--instance")) throw std::invalid_argument("--instance needs --problem");
+    t.family = parse_family(o.controller);
+    t.scenario = load_scenario(o.scenario.scenario_file, o.scenario.overrides);
+    return t;
+  }
+  if (cmd.count("--controller")) throw std::invalid_argument("--problem and --controller exclude each other");
+  if (cmd.count("--scenario")) throw std::invalid_argument("--problem and --scenario exclude each other");
+  const Problem p = make_problem(o.problem, o.instance, o.scenario.overrides);
+  t.family = p.family;
+  t.scenario = p.scenario;
+  t.problem = p.id;
+  t.instance = p.instance;
+  return t;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app{"auvtune: benchmark controller tuners on the AUV FSMC paper's closed loop"};
   app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION);
@@ -20,6 +51,7 @@ int run_cli(int argc, char** argv) {
   add_tune_command(app);
   add_compare_command(app);
   add_reproduce_command(app);
+  add_problems_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

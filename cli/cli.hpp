@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "closed_loop/controller_family.hpp"
+
 namespace auvtune {
 
 // Options every subcommand that simulates shares.
@@ -15,6 +17,27 @@ struct ScenarioOptions {
   std::vector<std::string> overrides;  // --set key=value
 };
 void add_scenario_options(CLI::App* cmd, ScenarioOptions* options);
+
+// What to simulate or tune: a suite problem (--problem ID [--instance K]) or a controller
+// family on a scenario (--controller, --scenario); --set applies on top of either.
+struct TargetOptions {
+  std::string controller = "smc";
+  std::string problem;   // "<suite>/<family>"; empty: --controller on --scenario
+  int instance = 1;
+  ScenarioOptions scenario;
+};
+void add_target_options(CLI::App* cmd, TargetOptions* options);
+struct ResolvedTarget {
+  ControllerFamily family;
+  Scenario scenario;
+  std::string problem;  // empty unless --problem
+  int instance = 0;     // 0 unless --problem
+};
+// Throws std::invalid_argument for --problem together with --controller or --scenario.
+ResolvedTarget resolve_target(const CLI::App& cmd, const TargetOptions& options);
+
+// auvtune problems [--suite S] [--json]
+void add_problems_command(CLI::App& app);
 
 // Each registers its subcommand; the callback runs the command.
 void add_simulate_command(CLI::App& app);

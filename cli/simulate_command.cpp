@@ -16,9 +16,8 @@ namespace auvtune {
 namespace {
 
 struct SimulateOptions {
-  std::string controller = "smc";
+  TargetOptions target;
   std::string params;
-  ScenarioOptions scenario;
   std::string trace_path;
   int trace_every = 1;
   bool json = false;
@@ -62,11 +61,10 @@ void print_table(const std::string& controller, const ParsedParameters& p, const
 void add_simulate_command(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "run one closed-loop rollout and print its indices");
-  cmd->add_option("--controller", opt->controller, "controller family: " + controller_family_names())->capture_default_str();
+  add_target_options(cmd, &opt->target);
   cmd->add_option("--params", opt->params,
                   "a named set (paper-smc, paper-smc-pso, paper-sta-pso; centre = the middle of the box), v1,v2,... or a JSON file")
       ->required();
-  add_scenario_options(cmd, &opt->scenario);
   cmd->add_option("--trace", opt->trace_path, "write the trace (CSV) to this file");
   cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "print one JSON object");
@@ -75,9 +73,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
                   "phi of the smoothed law the gradient is taken of (0 = the exact law)")
       ->capture_default_str();
-  cmd->callback([opt] {
-    const ControllerFamily family = parse_family(opt->controller);
-    const Scenario scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
+  cmd->callback([opt, cmd] {
+    const ResolvedTarget target = resolve_target(*cmd, opt->target);
+    const ControllerFamily family = target.family;
+    const Scenario& scenario = target.scenario;
     const ParsedParameters p = parse_parameters(family, scenario, opt->params);
     Trace trace;
     const Indices<double> r =
@@ -86,6 +85,10 @@ void add_simulate_command(CLI::App& app) {
     if (opt->json) {
       nlohmann::json j;
       j["controller"] = family_name(family);
+      if (!target.problem.empty()) {
+        j["problem"] = target.problem;
+        j["instance"] = target.instance;
+      }
       j["params"] = std::vector<double>(p.theta.data(), p.theta.data() + p.theta.size());
       j.update(indices_to_json(r));
       if (opt->gradient) {

@@ -13,7 +13,7 @@ namespace auvtune {
 namespace {
 
 struct TuneOptions {
-  std::string controller = "smc";
+  TargetOptions target;
   std::string tuner = "pso";
   int budget = 5000;
   std::uint64_t seed = 1;
@@ -25,7 +25,6 @@ struct TuneOptions {
   double gradient_boundary_layer = 0.0;
   std::vector<std::string> bounds;
   std::vector<std::string> tuner_options;
-  ScenarioOptions scenario;
 };
 
 }  // namespace
@@ -33,7 +32,7 @@ struct TuneOptions {
 void add_tune_command(CLI::App& app) {
   auto opt = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand("tune", "tune a controller's parameters with one tuner");
-  cmd->add_option("--controller", opt->controller, "controller family: " + controller_family_names())->capture_default_str();
+  add_target_options(cmd, &opt->target);
   cmd->add_option("--tuner", opt->tuner, "tuner name (--list-tuners shows them)")->capture_default_str();
   cmd->add_option("--budget", opt->budget, "objective evaluations (rollouts)")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
@@ -48,15 +47,17 @@ void add_tune_command(CLI::App& app) {
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   cmd->add_flag("--quiet", opt->quiet, "no progress line");
   cmd->add_flag("--list-tuners", opt->list, "list the tuners and exit");
-  add_scenario_options(cmd, &opt->scenario);
-  cmd->callback([opt] {
+  cmd->callback([opt, cmd] {
     if (opt->list) {
       for (const auto& t : tuners::tuner_catalog()) std::cout << t.name << "\t" << t.description << "\n";
       return;
     }
     TuningRequest r;
-    r.family = parse_family(opt->controller);
-    r.scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
+    const ResolvedTarget target = resolve_target(*cmd, opt->target);
+    r.family = target.family;
+    r.scenario = target.scenario;
+    r.problem = target.problem;
+    r.instance = target.instance;
     r.tuner = opt->tuner;
     r.budget = opt->budget;
     r.seed = opt->seed;

@@ -62,11 +62,11 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // exit. `flatten` inlines the whole step (law, model,
 // sin/cos, RK4) into this function so the lane values stay in registers: about 2x faster
 // than leaving the inlining to GCC's size heuristics (BM_BatchChunk).
-template <int N, template <typename> class Controller>
-__attribute__((flatten)) void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used,
-                   Indices<double>* out) {
+template <int N, template <typename> class Controller, bool kExtras>
+__attribute__((flatten)) void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
+                                                 Indices<double>* out) {
   using L = Lanes<N>;
-  using Loop = ClosedLoop<L, Controller>;
+  using Loop = ClosedLoop<L, Controller, kExtras>;
   using State = typename Loop::State;
   using Mask = LaneMask<N>;
   constexpr int kParameters = Controller<double>::kParameters;
@@ -103,6 +103,12 @@ __attribute__((flatten)) void rollout_lanes(const Scenario& scenario, const doub
   const Indices<L> r = acc.finish(false, steps);
   for (int l = 0; l < lanes_used; ++l)
     if (alive[l]) out[l] = batch_detail::lane_indices(r, l);
+}
+
+template <int N, template <typename> class Controller>
+void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out) {
+  if (uses_loop_extras(scenario)) return rollout_lanes_with<N, Controller, true>(scenario, theta, lanes_used, out);
+  rollout_lanes_with<N, Controller, false>(scenario, theta, lanes_used, out);
 }
 
 // Rollouts of a whole population for one controller family, bit-identical per member to

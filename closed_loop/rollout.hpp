@@ -19,8 +19,16 @@ struct TraceRow {
 };
 using Trace = std::vector<TraceRow>;
 
+// Whether a scenario uses the closed loop's optional features (measurement noise, a control
+// period of more than one step). Rollouts instantiate ClosedLoop with kExtras = false when
+// it does not, so the default path carries none of their code (the lanes kernel is
+// register-bound: the extra branches alone cost ~12 % of its instructions).
+inline bool uses_loop_extras(const Scenario& s) {
+  return s.measurement.active() || (s.mode == ControllerMode::kSampled && s.control_period_steps() > 1);
+}
+
 // The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)].
-template <typename S, template <typename> class Controller>
+template <typename S, template <typename> class Controller, bool kExtras = true>
 class ClosedLoop {
  public:
   using Ctrl = Controller<S>;
@@ -33,8 +41,8 @@ class ClosedLoop {
       : scenario_(scenario),
         plant_(scenario.simulated_plant()),
         controller_(scenario.controller_settings(), theta),
-        period_steps_(scenario.mode == ControllerMode::kSampled ? scenario.control_period_steps() : 1),
-        measurement_on_(scenario.measurement.active()) {}
+        period_steps_(kExtras && scenario.mode == ControllerMode::kSampled ? scenario.control_period_steps() : 1),
+        measurement_on_(kExtras && scenario.measurement.active()) {}
 
   State initial_state() const {
     State x;
@@ -49,7 +57,7 @@ class ClosedLoop {
   // What the controller is fed at step n: the true point, or with measurement noise the
   // point plus the noise of step n (pose, velocity; sin/cos of the measured ψ).
   ControlPoint<S> measured(const ControlPoint<S>& p, long n) const {
-    if (!measurement_on_) return p;
+    if (!kExtras || !measurement_on_) return p;
     const MeasurementNoise& m = scenario_.measurement;
     const Vec3<double> np = step_noise(m.seed ^ 0x6d656173706f7365ULL, n);  // "measpose"
     const Vec3<double> nv = step_noise(m.seed ^ 0x6d65617376656c6fULL, n);  // "measvelo"
@@ -116,11 +124,16 @@ class ClosedLoop {
     Sample out;
     const double t = static_cast<double>(n) * scenario_.step_s;
     out.point = point(t, x);
-    if (period_steps_ == 1 || n % period_steps_ == 0) {
-      const ControlPoint<S> fed = measured(out.point, n);
-      controller_.begin_step(fed, x.data() + 6);
-      controller_.law(fed, x.data() + 6, &out.law);
-      if (period_steps_ > 1) held_law_ = out.law;
+    if (!kExtras || period_steps_ == 1 || n % period_steps_ == 0) {
+      if (kExtras && measurement_on_) {
+        const ControlPoint<S> fed = measured(out.point, n);
+        controller_.begin_step(fed, x.data() + 6);
+        controller_.law(fed, x.data() + 6, &out.law);
+      } else {  // no copy of the point on the default path
+        controller_.begin_step(out.point, x.data() + 6);
+        controller_.law(out.point, x.data() + 6, &out.law);
+      }
+      if (kExtras && period_steps_ > 1) held_law_ = out.law;
     } else {
       out.law = held_law_;
     }
@@ -146,7 +159,8 @@ class ClosedLoop {
       const ControlPoint<S> ps = point(ts, xs);
       if (sampled) return derivative(ps, at_n.law, e_dist);
       Law ls;
-      controller_.law(measurement_on_ ? measured(ps, n) : ps, xs.data() + 6, &ls);
+      if (kExtras && measurement_on_) controller_.law(measured(ps, n), xs.data() + 6, &ls);
+      else controller_.law(ps, xs.data() + 6, &ls);
       return derivative(ps, ls, e_dist);
     };
     return rk4_step(t, x, k1, h, f);
@@ -225,10 +239,9 @@ inline Vec3<double> to_double(const Vec3<S>& v) {
 
 // Runs the closed loop of Controller with parameters θ on the scenario.
 // If `trace` is given, one row per sample is appended every `trace_every` steps.
-template <typename S, template <typename> class Controller>
-Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr,
-                   int trace_every = 1) {
-  using Loop = ClosedLoop<S, Controller>;
+template <typename S, template <typename> class Controller, bool kExtras>
+Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, int trace_every) {
+  using Loop = ClosedLoop<S, Controller, kExtras>;
   using State = typename Loop::State;
   Loop loop(scenario, theta);
   const long steps = scenario.steps();
@@ -254,6 +267,12 @@ Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = null
     }
   }
   return acc.finish(nonfinite, nonfinite ? n : steps);
+}
+
+template <typename S, template <typename> class Controller>
+Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr, int trace_every = 1) {
+  if (uses_loop_extras(scenario)) return rollout_with<S, Controller, true>(scenario, theta, trace, trace_every);
+  return rollout_with<S, Controller, false>(scenario, theta, trace, trace_every);
 }
 
 }  // namespace auvtune

@@ -159,7 +159,15 @@ const Field& find_field(const std::string& key, const std::string& where) {
     if (leaf == key) { match = &f; ++count; }
   }
   if (count == 1) return *match;
-  if (count > 1) fail(where, "key '" + key + "' is ambiguous; use its full dotted name");
+  if (count > 1) {
+    std::string candidates;
+    for (const Field& f : schema()) {
+      const auto dot = f.key.rfind('.');
+      if ((dot == std::string::npos ? f.key : f.key.substr(dot + 1)) == key)
+        candidates += (candidates.empty() ? "" : ", ") + f.key;
+    }
+    fail(where, "key '" + key + "' is ambiguous (" + candidates + "); use its full dotted name");
+  }
   fail(where, "unknown key '" + key + "' (see scenarios/paper.toml for the known keys)");
 }
 
@@ -291,6 +299,11 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   for (const std::string& o : overrides) apply_override(o, s);
   validate_scenario(s);
   return s;
+}
+
+void apply_scenario_overrides(Scenario* scenario, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) apply_override(o, *scenario);
+  validate_scenario(*scenario);
 }
 
 std::vector<std::pair<std::string, std::string>> scenario_keys() {

@@ -18,6 +18,9 @@ namespace auvtune {
 // that is not a whole number of steps, and every other out-of-range setting.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// Applies `key=value` overrides (as --set) to an existing scenario, then validates it.
+void apply_scenario_overrides(Scenario* scenario, const std::vector<std::string>& overrides);
+
 // Every key a scenario file may hold, with its one-line description.
 std::vector<std::pair<std::string, std::string>> scenario_keys();
 

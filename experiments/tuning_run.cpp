@@ -88,6 +88,10 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
   const BoundedAuvObjective objective(r);
   nlohmann::json j;
   j["controller"] = family_name(r.family);
+  if (!r.problem.empty()) {
+    j["problem"] = r.problem;
+    j["instance"] = r.instance;
+  }
   j["tuner"] = s.tuner;
   j["tuner_options"] = r.tuner_options;
   j["seed"] = r.seed;

@@ -23,6 +23,8 @@ struct BoundOverride {
 struct TuningRequest {
   ControllerFamily family = parse_family("smc");
   Scenario scenario;
+  std::string problem;  // suite problem id, if the run is one (summary.json records it)
+  int instance = 0;
   std::string tuner = "pso";
   tuners::OptionMap tuner_options;  // `--opt key=value`, read by the tuner's entry
   int budget = 5000;

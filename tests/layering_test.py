@@ -19,12 +19,13 @@ ALLOWED = {
     "closed_loop": {"controllers", "plant", "paper", "support"},
     "tuners": {"support"},
     "objectives": {"closed_loop", "controllers", "plant", "paper", "tuners", "support"},
-    "experiments": {"objectives", "closed_loop", "controllers", "plant", "paper", "tuners", "support"},
+    "problems": {"objectives", "closed_loop", "controllers", "plant", "paper", "tuners", "support"},
+    "experiments": {"problems", "objectives", "closed_loop", "controllers", "plant", "paper", "tuners", "support"},
     # Reports read files: no rollout, no objective, no tuner run.
     "reports": {"experiments", "paper", "tuners", "support", "controllers", "plant"},
-    "cli": {"reports", "experiments", "objectives", "closed_loop", "controllers", "plant", "paper",
+    "cli": {"reports", "experiments", "problems", "objectives", "closed_loop", "controllers", "plant", "paper",
             "tuners", "support"},
-    "python": {"experiments", "objectives", "closed_loop", "controllers", "plant", "paper", "tuners",
+    "python": {"experiments", "problems", "objectives", "closed_loop", "controllers", "plant", "paper", "tuners",
                "support"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
