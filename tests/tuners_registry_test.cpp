@@ -207,6 +207,26 @@ TEST_P(EveryTunerErrors, GradientTunersRefuseAnObjectiveWithoutGradient) {
   }
 }
 
+// The tuners that start from a point start from TunerRunOptions::x0 (the Ceres tuners up to
+// the rounding of their maps into the box), and refuse one outside the bounds.
+TEST_P(EveryTunerErrors, StartsAtX0IfItStartsFromAPoint) {
+  if (!tuner_info(GetParam()).uses_start_point) GTEST_SKIP() << "no start point";
+  const AnalyticObjective objective = Make(TestFunction::kSphere);
+  TunerRunOptions run = RunWith(100);
+  const Eigen::Vector3d x0(2.0, -1.0, 5.0);  // on a bound too
+  run.x0 = x0;
+  const Summary s = run_tuner(GetParam(), objective, run);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(s.trace.front().theta[d], x0[d], 1e-12) << d;
+  EXPECT_EQ(s.initial_cost, s.trace.front().value);
+  run.x0 = Eigen::Vector3d(2.0, -1.0, 5.5);
+  try {
+    run_tuner(GetParam(), objective, run);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "x0[2] = 5.5 is outside the bounds [-5, 5]");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(tuners_registry, EveryTunerErrors, ::testing::ValuesIn(tuner_names()),
                          [](const auto& info) {
                            std::string name = info.param;

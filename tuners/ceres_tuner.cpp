@@ -3,6 +3,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -275,6 +276,21 @@ std::string CeresOptions::tuner_name() const {
          (numeric_derivatives ? "_numeric" : "");
 }
 
+namespace {
+
+// u_i of the start point: exactly 1/2 (the centre of the box) without TunerRunOptions::x0,
+// else (x0_i − lo_i) / (hi_i − lo_i) in [0, 1] (1/2 on a degenerate interval). Mapped back,
+// θ may differ from x0 in the last bits (the maps round).
+double unit_coordinate(const std::optional<Eigen::VectorXd>& x0, const Bounds& bounds, int i) {
+  if (!x0) return 0.5;
+  const Eigen::VectorXd& theta = *x0;
+  const double width = bounds.upper[i] - bounds.lower[i];
+  if (!(width > 0.0)) return 0.5;
+  return std::clamp((theta[i] - bounds.lower[i]) / width, 0.0, 1.0);
+}
+
+}  // namespace
+
 Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
                   const CeresOptions& options) {
   detail::require_valid(run, "run options");
@@ -286,6 +302,7 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
                                 "_numeric')");
   EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
   const int n = budget.dimension();
+  detail::start_point(budget, run);  // checks x0
   std::vector<double> iteration_best;
   std::string message;
   ceres::TerminationType termination = ceres::FAILURE;
@@ -295,7 +312,9 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
                        options.numeric_relative_step);
     BudgetCallback callback(&budget, &f, &iteration_best);
     int below_lower_bound = 0;
-    std::vector<double> u(static_cast<size_t>(n), 0.5);  // θ = centre of the box
+    // u of the start point (x0, default the centre of the box: u = 1/2).
+    std::vector<double> u(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) u[static_cast<size_t>(i)] = unit_coordinate(run.x0, budget.bounds(), i);
 
     ceres::Problem problem;
     problem.AddResidualBlock(
@@ -338,7 +357,10 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
     BudgetedFunction f(&budget, BudgetedFunction::Map::kSine, options.numeric_derivatives,
                        options.numeric_relative_step);
     BudgetCallback callback(&budget, &f, &iteration_best);
-    std::vector<double> phi(static_cast<size_t>(n), 0.0);  // θ = centre of the box
+    // φ of the start point: sin φ = 2u − 1 (the centre of the box: φ = 0).
+    std::vector<double> phi(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+      phi[static_cast<size_t>(i)] = std::asin(2.0 * unit_coordinate(run.x0, budget.bounds(), i) - 1.0);
 
     ceres::GradientProblem problem(new BudgetedFirstOrderFunction(&f));
     ceres::GradientProblemSolver::Options solver_options;
@@ -384,7 +406,7 @@ CeresOptions ceres_options(const std::string& name, CeresMethod method, bool num
 }
 
 TunerEntry ceres_entry(const std::string& name, const std::string& description, CeresMethod method, bool numeric) {
-  return {{name, description + " (--opt max_iterations, *_tolerance, numeric_relative_step)", !numeric, false},
+  return {{name, description + " (--opt max_iterations, *_tolerance, numeric_relative_step)", !numeric, false, true, true},
           [=](const OptionMap& m) { ceres_options(name, method, numeric, m); },
           [=](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
             return run_ceres(f, run, ceres_options(name, method, numeric, m));
@@ -394,14 +416,16 @@ TunerEntry ceres_entry(const std::string& name, const std::string& description, 
 
 std::vector<TunerEntry> ceres_tuner_entries() {
   return {ceres_entry("ceres:trust_region",
-                      "Ceres trust region (Levenberg-Marquardt) on r = sqrt(2 O), box bounds, analytic gradient; "
+                      "Ceres trust region (Levenberg-Marquardt) on r = sqrt(2 O), box bounds, analytic gradient, from x0 (default "
+                      "the box centre); "
                       "needs a gradient",
                       CeresMethod::kTrustRegion, false),
           ceres_entry("ceres:trust_region_numeric",
                       "Ceres trust region on r = sqrt(2 O), gradient by bound-aware central differences",
                       CeresMethod::kTrustRegion, true),
           ceres_entry("ceres:lbfgs",
-                      "Ceres LBFGS line search, bounds by theta = lo + (hi-lo)(1+sin phi)/2, analytic gradient; "
+                      "Ceres LBFGS line search, bounds by theta = lo + (hi-lo)(1+sin phi)/2, analytic gradient, from x0 "
+                      "(default the box centre); "
                       "needs a gradient",
                       CeresMethod::kLbfgs, false),
           ceres_entry("ceres:lbfgs_numeric", "Ceres LBFGS line search in phi (sine map), gradient by central differences",

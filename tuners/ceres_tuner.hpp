@@ -1,4 +1,5 @@
-// Ceres Solver as a tuner (SPEC §6): four variants, all starting at the centre of the box.
+// Ceres Solver as a tuner (SPEC §6): four variants, all starting at TunerRunOptions::x0,
+// default the centre of the box.
 //
 // ceres:trust_region — ceres::Problem with ONE residual r = sqrt(2·(O(θ) − c)), c =
 //   objective_lower_bound (default 0), so ½r² = O − c: the least-squares cost is the

@@ -101,18 +101,18 @@ const std::vector<NloptAlgorithmInfo>& nlopt_algorithms() {
        "multi-level single-linkage from a Sobol sequence, local searches by LN_BOBYQA "
        "(configurable)"},
       {"LN_BOBYQA", false, false,
-       "BOBYQA (Powell): derivative-free local search on quadratic models, from the box centre"},
+       "BOBYQA (Powell): derivative-free local search on quadratic models, from x0 (default the box centre)"},
       {"LN_NELDERMEAD", false, false,
-       "Nelder-Mead simplex: derivative-free local, from the box centre"},
+       "Nelder-Mead simplex: derivative-free local, from x0 (default the box centre)"},
       {"LN_SBPLX", false, false,
-       "Subplex (Rowan): Nelder-Mead on subspaces, derivative-free local, from the box centre"},
+       "Subplex (Rowan): Nelder-Mead on subspaces, derivative-free local, from x0 (default the box centre)"},
       {"LN_COBYLA", false, false,
-       "COBYLA (Powell): derivative-free local on linear models, from the box centre"},
+       "COBYLA (Powell): derivative-free local on linear models, from x0 (default the box centre)"},
       {"LD_LBFGS", true, false,
-       "low-storage BFGS (Luksan): gradient-based local, from the box centre; needs a gradient"},
+       "low-storage BFGS (Luksan): gradient-based local, from x0 (default the box centre); needs a gradient"},
       {"LD_MMA", true, false,
-       "method of moving asymptotes (Svanberg): gradient-based local, from the box centre; needs a "
-       "gradient"},
+       "method of moving asymptotes (Svanberg): gradient-based local, from x0 (default the box "
+       "centre); needs a gradient"},
   };
   return table;
 }
@@ -209,9 +209,9 @@ Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
     opt.set_local_optimizer(local);
   }
 
-  // Start at the centre of the box.
-  const Eigen::VectorXd centre = budget.centre();
-  std::vector<double> x(centre.data(), centre.data() + n);
+  // Start at x0, default the centre of the box.
+  const Eigen::VectorXd start = detail::start_point(budget, run);
+  std::vector<double> x(start.data(), start.data() + n);
   double f = 0.0;
   std::string failure;
   {
@@ -275,7 +275,7 @@ std::vector<TunerEntry> nlopt_tuner_entries() {
     out.push_back({{"nlopt:" + name,
                     "NLopt " + a.description +
                         " (--opt xtol_rel, ftol_rel, ftol_abs, population, initial_step_fraction, local_*)",
-                    a.uses_gradient, a.global && name != "GN_DIRECT_L"},
+                    a.uses_gradient, a.global && name != "GN_DIRECT_L", !a.global, !a.global},
                    [name](const OptionMap& m) { nlopt_options(name, m); },
                    [name](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
                      return run_nlopt(f, run, nlopt_options(name, m));

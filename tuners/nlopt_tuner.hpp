@@ -1,6 +1,7 @@
 // Any of a table of NLopt algorithms as a tuner ("nlopt:LN_BOBYQA", ...), SPEC §6.
 //
-// - Start point: the centre of the bounds (the global GN_ methods mostly ignore it).
+// - Start point: TunerRunOptions::x0, default the centre of the bounds (the global GN_
+//   methods mostly ignore it; only the local LN_/LD_ entries say they use it).
 // - Budget: maxeval is set to the budget, but NLopt treats maxeval as soft, so the
 //   EvaluationBudget is the authority: a refused evaluation calls force_stop and the run
 //   ends as "budget exhausted" (not an error).

@@ -142,7 +142,7 @@ std::vector<TunerEntry> pso_tuner_entries() {
   return {{{"pso",
             "particle swarm as in the paper: swarm 50, 100 iterations, w=0.72, c1=c2=1.5 (--opt swarm_size, "
             "iterations, inertia, cognitive, social, velocity_clamp_fraction)",
-            false, true},
+            false, true, false, false},
            [](const OptionMap& m) { pso_options(m); },
            [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
              return run_pso(f, run, pso_options(m));

@@ -64,7 +64,7 @@ RandomSearchOptions random_search_options(const OptionMap& map) {
 
 std::vector<TunerEntry> random_search_tuner_entries() {
   return {{{"random_search", "uniform random points in the box, in parallel batches of 50 (--opt batch_size)",
-            false, true},
+            false, true, false, false},
            [](const OptionMap& m) { random_search_options(m); },
            [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
              return run_random_search(f, run, random_search_options(m));

@@ -1,5 +1,6 @@
 #include "tuners/tuner.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +14,14 @@ bool TunerRunOptions::IsValid(std::string* why) const {
   if (threads < 1) {
     *why = "threads must be >= 1, got " + std::to_string(threads);
     return false;
+  }
+  if (x0) {
+    for (Eigen::Index i = 0; i < x0->size(); ++i) {
+      if (!std::isfinite((*x0)[i])) {
+        *why = "x0[" + std::to_string(i) + "] must be finite, got " + format_double((*x0)[i]);
+        return false;
+      }
+    }
   }
   return true;
 }
@@ -43,6 +52,22 @@ std::string Summary::BriefReport() const {
 }
 
 namespace detail {
+
+Eigen::VectorXd start_point(const EvaluationBudget& budget, const TunerRunOptions& run) {
+  if (!run.x0) return budget.centre();
+  const Eigen::VectorXd& x0 = *run.x0;
+  if (x0.size() != budget.dimension())
+    throw std::invalid_argument("x0 has " + std::to_string(x0.size()) + " coordinates, the objective " +
+                                std::to_string(budget.dimension()));
+  const Bounds& b = budget.bounds();
+  for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    if (!(x0[i] >= b.lower[i] && x0[i] <= b.upper[i]))
+      throw std::invalid_argument("x0[" + std::to_string(i) + "] = " + format_double(x0[i]) +
+                                  " is outside the bounds [" + format_double(b.lower[i]) + ", " +
+                                  format_double(b.upper[i]) + "]");
+  }
+  return x0;
+}
 
 Summary finish_summary(EvaluationBudget& budget, const TunerRunOptions& run, std::string tuner,
                        TerminationReason reason, std::string message, double initial_cost,

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct TunerRunOptions {
   int threads = 1;            // for population evaluation (PSO, random search); >= 1
   bool validate = true;       // compute Summary::validated after the run (not budgeted)
   ProgressCallback progress;  // optional; at most ~10 calls per second, plus a final one
+  // Start point of the tuners that start from one point (TunerInfo::uses_start_point: the
+  // local NLopt methods and the Ceres tuners); without it they start at the centre of the
+  // box. Must have the objective's dimension and lie inside
+  // its bounds (checked when the run starts); the other tuners ignore it.
+  std::optional<Eigen::VectorXd> x0;
 
   bool IsValid(std::string* why) const;
 };
@@ -77,6 +83,11 @@ namespace detail {
 Summary finish_summary(EvaluationBudget& budget, const TunerRunOptions& run, std::string tuner,
                        TerminationReason reason, std::string message, double initial_cost,
                        std::vector<double> iteration_best_cost);
+
+// TunerRunOptions::x0 if given, else the centre of the box. Throws std::invalid_argument
+// naming the problem if x0 has the wrong dimension or a coordinate outside the bounds, e.g.
+// "x0[2] = 7 is outside the bounds [-5, 5]".
+Eigen::VectorXd start_point(const EvaluationBudget& budget, const TunerRunOptions& run);
 
 // Throws std::invalid_argument("<what>: <why>") unless options.IsValid(&why).
 template <typename Options>
