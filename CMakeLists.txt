@@ -34,6 +34,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(pagmo 2.18 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -79,7 +80,14 @@ auvtune_layer(closed_loop
 auvtune_layer(tuners
   SOURCES tuners/ceres_tuner.cpp tuners/evaluation_budget.cpp tuners/nlopt_tuner.cpp tuners/pso.cpp tuners/tuner_options.cpp
           tuners/random_search.cpp tuners/trace.cpp tuners/tuner.cpp tuners/tuner_registry.cpp
+          tuners/pagmo_tuner.cpp tuners/pagmo_es.cpp
   DEPS auvtune_support Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt Ceres::ceres)
+# pagmo's headers (and the Boost ones they pull in) stay inside tuners/pagmo_*.cpp.
+target_link_libraries(auvtune_tuners PRIVATE Pagmo::pagmo)
+# pagmo's CMA-ES and xNES objects hold Eigen arrays allocated inside libpagmo, which Debian
+# builds for the x86-64 baseline: the file that destroys them must allocate as libpagmo does
+# (tuners/pagmo_es.cpp says why). The later -march wins over AUVTUNE_ARCH's.
+set_source_files_properties(tuners/pagmo_es.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
 # objectives/: θ ↦ ITAE sum of a closed-loop rollout, as a tuner objective (+ Jet gradient).
 auvtune_layer(objectives
   SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp

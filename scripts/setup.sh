@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkgs=(build-essential cmake pkg-config
-      libeigen3-dev libnlopt-cxx-dev libceres-dev libbenchmark-dev libbenchmark-tools
+      libeigen3-dev libnlopt-cxx-dev libceres-dev libpagmo-dev libbenchmark-dev libbenchmark-tools
       libgtest-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfuzzylite-dev libomp-dev
       gnuplot-nox valgrind python3 python3-scipy python3-numpy openmpi-bin libopenmpi-dev)
 missing=()

@@ -264,7 +264,21 @@ TEST(tuners_registry, ListsEveryRequiredTunerWithADescription) {
                                              "ceres:trust_region",
                                              "ceres:trust_region_numeric",
                                              "ceres:lbfgs",
-                                             "ceres:lbfgs_numeric"};
+                                             "ceres:lbfgs_numeric",
+                                             "pagmo:cmaes",
+                                             "pagmo:xnes",
+                                             "pagmo:de",
+                                             "pagmo:sade",
+                                             "pagmo:de1220",
+                                             "pagmo:pso_gen",
+                                             "pagmo:sga",
+                                             "pagmo:bee_colony",
+                                             "pagmo:gwo",
+                                             "pagmo:sea",
+                                             "pagmo:simulated_annealing",
+                                             "pagmo:compass_search",
+                                             "pagmo:ihs",
+                                             "pagmo:ipop_cmaes"};
   EXPECT_EQ(tuner_names(), required);
   for (const TunerInfo& info : tuner_catalog()) EXPECT_FALSE(info.description.empty()) << info.name;
 }

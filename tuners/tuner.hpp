@@ -23,13 +23,14 @@ namespace auvtune::tuners {
 struct TunerRunOptions {
   int budget = 5000;          // objective evaluations (SPEC §6: the paper's PSO uses 5 000)
   std::uint64_t seed = 1;     // every random choice of the run derives from it
-  int threads = 1;            // for population evaluation (PSO, random search); >= 1
+  int threads = 1;            // for population evaluation (PSO, random search, pagmo); >= 1
   bool validate = true;       // compute Summary::validated after the run (not budgeted)
   ProgressCallback progress;  // optional; at most ~10 calls per second, plus a final one
   // Start point of the tuners that start from one point (TunerInfo::uses_start_point: the
-  // local NLopt methods and the Ceres tuners); without it they start at the centre of the
-  // box. Must have the objective's dimension and lie inside
-  // its bounds (checked when the run starts); the other tuners ignore it.
+  // local NLopt methods, the Ceres tuners, pagmo's compass search and simulated
+  // annealing); without it they start at the centre of the box (simulated
+  // annealing at a random point). Must have the objective's dimension and lie inside its
+  // bounds (checked when the run starts); the other tuners ignore it.
   std::optional<Eigen::VectorXd> x0;
 
   bool IsValid(std::string* why) const;
@@ -51,8 +52,9 @@ struct Summary {
   Eigen::VectorXd best_theta;  // best evaluated point (from the trace, not the solver)
   double best_cost = 0.0;      // its value
   // Cost of the tuner's first iteration: the start point of a local method (NLopt LN/LD,
-  // Ceres: the centre of the bounds), the best of the initial population/first batch for
-  // population methods (PSO, random search), the first evaluation for NLopt's GN methods.
+  // Ceres, pagmo's compass search and simulated annealing: x0 or the centre of the bounds),
+  // the best of the initial population/first batch for population methods (PSO, random
+  // search, pagmo), the first evaluation for NLopt's GN methods.
   double initial_cost = 0.0;
   int evaluations_used = 0;      // == trace.size() <= budget
   int gradient_evaluations = 0;  // how many of those were value+gradient calls
@@ -66,8 +68,9 @@ struct Summary {
   std::vector<TraceRow> trace;  // every evaluation, in order
   // Best-so-far after each iteration of the method (PSO: per swarm iteration incl. the
   // initial swarm; random search: per batch; Ceres: per solver iteration incl. the start,
-  // whose entry also counts the start's finite-difference probes; NLopt has no iteration
-  // hook: empty). For convergence plots.
+  // whose entry also counts the start's finite-difference probes; pagmo: per generation
+  // incl. the initial population, per CMA-ES run for ipop_cmaes, empty for compass search
+  // and simulated annealing; NLopt has no iteration hook: empty). For convergence plots.
   std::vector<double> iteration_best_cost;
 
   // One line, e.g. "pso: iteration limit, best 0.0123 (initial 4.56), 5000 evals

@@ -37,5 +37,6 @@ std::vector<TunerEntry> pso_tuner_entries();
 std::vector<TunerEntry> random_search_tuner_entries();
 std::vector<TunerEntry> nlopt_tuner_entries();
 std::vector<TunerEntry> ceres_tuner_entries();
+std::vector<TunerEntry> pagmo_tuner_entries();
 
 }  // namespace auvtune::tuners

@@ -11,7 +11,7 @@ const std::vector<TunerEntry>& entries() {
   static const std::vector<TunerEntry> all = [] {
     std::vector<TunerEntry> out;
     for (auto exporter : {&pso_tuner_entries, &random_search_tuner_entries, &nlopt_tuner_entries,
-                          &ceres_tuner_entries})
+                          &ceres_tuner_entries, &pagmo_tuner_entries})
       for (TunerEntry& e : exporter()) out.push_back(std::move(e));
     for (std::size_t i = 0; i < out.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)

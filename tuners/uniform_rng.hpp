@@ -13,6 +13,16 @@
 
 namespace auvtune::tuners {
 
+// An independent 64-bit seed for sub-stream `stream` of a run seeded with `seed` (SplitMix64
+// of seed + golden-ratio steps): e.g. one for an algorithm's generator, one for its initial
+// population, one per restart. Fixed arithmetic, the same everywhere.
+inline std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + (stream + 1) * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 class UniformRng {
  public:
   explicit UniformRng(std::uint64_t seed) : engine_(seed) {}
