@@ -278,7 +278,18 @@ TEST(tuners_registry, ListsEveryRequiredTunerWithADescription) {
                                              "pagmo:simulated_annealing",
                                              "pagmo:compass_search",
                                              "pagmo:ihs",
-                                             "pagmo:ipop_cmaes"};
+                                             "pagmo:ipop_cmaes",
+                                             "restart:nlopt:LN_BOBYQA",
+                                             "restart:nlopt:LN_NELDERMEAD",
+                                             "restart:nlopt:LN_SBPLX",
+                                             "restart:nlopt:LN_COBYLA",
+                                             "restart:nlopt:LD_LBFGS",
+                                             "restart:nlopt:LD_MMA",
+                                             "restart:ceres:trust_region",
+                                             "restart:ceres:trust_region_numeric",
+                                             "restart:ceres:lbfgs",
+                                             "restart:ceres:lbfgs_numeric",
+                                             "restart:pagmo:compass_search"};
   EXPECT_EQ(tuner_names(), required);
   for (const TunerInfo& info : tuner_catalog()) EXPECT_FALSE(info.description.empty()) << info.name;
 }

@@ -27,8 +27,8 @@ struct TunerRunOptions {
   bool validate = true;       // compute Summary::validated after the run (not budgeted)
   ProgressCallback progress;  // optional; at most ~10 calls per second, plus a final one
   // Start point of the tuners that start from one point (TunerInfo::uses_start_point: the
-  // local NLopt methods, the Ceres tuners, pagmo's compass search and simulated
-  // annealing); without it they start at the centre of the box (simulated
+  // local NLopt methods, the Ceres tuners, pagmo's compass search and simulated annealing,
+  // restart:*'s first run); without it they start at the centre of the box (simulated
   // annealing at a random point). Must have the objective's dimension and lie inside its
   // bounds (checked when the run starts); the other tuners ignore it.
   std::optional<Eigen::VectorXd> x0;
@@ -54,7 +54,8 @@ struct Summary {
   // Cost of the tuner's first iteration: the start point of a local method (NLopt LN/LD,
   // Ceres, pagmo's compass search and simulated annealing: x0 or the centre of the bounds),
   // the best of the initial population/first batch for population methods (PSO, random
-  // search, pagmo), the first evaluation for NLopt's GN methods.
+  // search, pagmo), the first evaluation for NLopt's GN methods, the first local run's for
+  // restart:*.
   double initial_cost = 0.0;
   int evaluations_used = 0;      // == trace.size() <= budget
   int gradient_evaluations = 0;  // how many of those were value+gradient calls
@@ -70,7 +71,8 @@ struct Summary {
   // initial swarm; random search: per batch; Ceres: per solver iteration incl. the start,
   // whose entry also counts the start's finite-difference probes; pagmo: per generation
   // incl. the initial population, per CMA-ES run for ipop_cmaes, empty for compass search
-  // and simulated annealing; NLopt has no iteration hook: empty). For convergence plots.
+  // and simulated annealing; restart:*: per local run; NLopt has no iteration hook:
+  // empty). For convergence plots.
   std::vector<double> iteration_best_cost;
 
   // One line, e.g. "pso: iteration limit, best 0.0123 (initial 4.56), 5000 evals

@@ -19,7 +19,7 @@ struct TunerInfo {
   bool uses_gradient;       // needs Objective::has_gradient()
   bool stochastic;          // may depend on the seed
   bool uses_start_point;    // starts from TunerRunOptions::x0 (the box centre without it)
-  bool local;               // a local search from that point
+  bool local;               // a local search from that point: restart:<name> is registered for it
 };
 
 using TunerRunFunction = std::function<Summary(const Objective&, const TunerRunOptions&, const OptionMap&)>;

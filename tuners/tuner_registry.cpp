@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "tuners/restart_tuner.hpp"
+
 namespace auvtune::tuners {
 
 namespace {
@@ -13,6 +15,8 @@ const std::vector<TunerEntry>& entries() {
     for (auto exporter : {&pso_tuner_entries, &random_search_tuner_entries, &nlopt_tuner_entries,
                           &ceres_tuner_entries, &pagmo_tuner_entries})
       for (TunerEntry& e : exporter()) out.push_back(std::move(e));
+    // Combinators over the tuners above: restart:<local tuner>.
+    for (TunerEntry& e : restart_tuner_entries(out)) out.push_back(std::move(e));
     for (std::size_t i = 0; i < out.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (out[i].info.name == out[j].info.name)
