@@ -24,6 +24,7 @@ struct TuneOptions {
   bool list = false;
   double gradient_boundary_layer = 0.0;
   std::vector<std::string> bounds;
+  std::vector<double> x0;
   std::vector<std::string> tuner_options;
   ScenarioOptions scenario;
 };
@@ -42,6 +43,11 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--opt", opt->tuner_options,
                   "a setting of the tuner: key=value (repeatable; an unknown key is an error naming the known ones)");
   cmd->add_option("--bound", opt->bounds, "override a parameter's bounds: name=lo:hi (repeatable)");
+  cmd->add_option("--x0", opt->x0,
+                  "start point v1,v2,... (one value per parameter, inside the bounds) of the tuners that start "
+                  "from a point: local NLopt/Ceres/pagmo methods, restart:*, pagmo:simulated_annealing "
+                  "(default: the box centre)")
+      ->delimiter(',');
   cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
                   "phi of the smoothed law used for gradients only (0 = exact law)")
       ->capture_default_str();
@@ -62,6 +68,7 @@ void add_tune_command(CLI::App& app) {
     r.seed = opt->seed;
     r.threads = opt->threads;
     r.gradient_boundary_layer = opt->gradient_boundary_layer;
+    r.x0 = opt->x0;
     for (const auto& b : opt->bounds) r.bounds.push_back(parse_bound_override(b));
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
     if (r.budget <= 0) throw std::invalid_argument("--budget must be > 0, got " + std::to_string(r.budget));

@@ -1,6 +1,7 @@
 #include "experiments/tuning_run.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,6 +70,37 @@ class BoundedAuvObjective : public AuvObjective {
 
 std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// The request's x0 as the tuner's start point, checked against the tuner and the bounds.
+std::optional<Eigen::VectorXd> start_point(const TuningRequest& r, const tuners::Objective& objective) {
+  if (r.x0.empty()) return std::nullopt;
+  if (!tuners::tuner_info(r.tuner).uses_start_point) {
+    std::vector<std::string> users;
+    for (const tuners::TunerInfo& info : tuners::tuner_catalog())
+      if (info.uses_start_point) users.push_back(info.name);
+    throw std::invalid_argument("--x0: tuner '" + r.tuner + "' does not start from a point; these do: " +
+                                joined(users));
+  }
+  const std::vector<std::string> names = objective.names();
+  if (r.x0.size() != names.size())
+    throw std::invalid_argument("--x0 has " + std::to_string(r.x0.size()) + " values; controller " +
+                                family_name(r.family) + " has " + std::to_string(names.size()) +
+                                " parameters: " + joined(names));
+  const tuners::Bounds b = objective.bounds();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    if (!(r.x0[i] >= b.lower[k] && r.x0[i] <= b.upper[k]))
+      throw std::invalid_argument("--x0: " + names[i] + " = " + format_double(r.x0[i]) + " is outside its bounds [" +
+                                  format_double(b.lower[k]) + ", " + format_double(b.upper[k]) + "]");
+  }
+  return Eigen::Map<const Eigen::VectorXd>(r.x0.data(), static_cast<Eigen::Index>(r.x0.size()));
+}
+
 }  // namespace
 
 tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress) {
@@ -80,6 +112,7 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   run.seed = request.seed;
   run.threads = request.threads;
   run.validate = request.validate;
+  run.x0 = start_point(request, objective);
   run.progress = std::move(progress);
   return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
 }
@@ -97,6 +130,7 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
   j["step_s"] = r.scenario.step_s;
   j["horizon_s"] = r.scenario.horizon_s;
   j["gradient_boundary_layer"] = r.gradient_boundary_layer;
+  if (!r.x0.empty()) j["x0"] = r.x0;
   j["parameter_names"] = objective.names();
   j["lower"] = to_vector(objective.bounds().lower);
   j["upper"] = to_vector(objective.bounds().upper);

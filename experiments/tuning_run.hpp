@@ -32,13 +32,17 @@ struct TuningRequest {
   // φ of the smoothed switching law used only for gradients (0: exact law; SPEC §4).
   double gradient_boundary_layer = 0.0;
   std::vector<BoundOverride> bounds;  // on top of the paper's bounds
+  // Start point (`--x0`), one value per parameter, inside the bounds; empty: the tuner's own
+  // (the box centre). Only for tuners that start from a point (TunerInfo::uses_start_point).
+  std::vector<double> x0;
 };
 
 // Parses "name=lo:hi"; throws std::invalid_argument naming the text.
 BoundOverride parse_bound_override(const std::string& text);
 
 // Runs it; throws std::invalid_argument for bad requests (unknown tuner, budget <= 0,
-// lo > hi, unknown parameter name).
+// lo > hi, unknown parameter name, an x0 of the wrong length or outside the bounds, an x0
+// for a tuner that does not start from a point).
 tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress = {});
 
 nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request);

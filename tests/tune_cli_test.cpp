@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace {
 
@@ -47,7 +48,8 @@ TEST_P(TuneReproduces, TheReportedBestCostExactlyWhenReSimulated) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tuners, TuneReproduces,
-                         ::testing::Values("pso", "random_search", "nlopt:LN_BOBYQA", "ceres:lbfgs"),
+                         ::testing::Values("pso", "random_search", "nlopt:LN_BOBYQA", "ceres:lbfgs", "pagmo:cmaes",
+                                           "pagmo:pso_gen", "restart:nlopt:LN_NELDERMEAD"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n) if (!isalnum(static_cast<unsigned char>(c))) c = '_';
@@ -71,6 +73,41 @@ TEST(Tune, SameSeedGivesTheSameTraceAndThreadsDoNotMatter) {
   EXPECT_EQ(strip_time(slurp(a / "trace.csv")), strip_time(slurp(b / "trace.csv")));
 }
 
+// The first line of trace.csv after the header, split at the commas.
+std::vector<std::string> first_trace_row(const std::filesystem::path& csv) {
+  std::stringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  std::vector<std::string> out;
+  std::stringstream fields(line);
+  for (std::string f; std::getline(fields, f, ',');) out.push_back(f);
+  return out;
+}
+
+TEST(Tune, StartsALocalTunerAtX0) {
+  const auto dir = fresh_dir("x0");
+  const std::string x0 = "1.5,2,0.25,5,30,60";
+  const CliRun t = run("tune --controller smc --tuner nlopt:LN_NELDERMEAD --budget 15 --x0 " + x0 + " --out " +
+                       dir.string() + kShort);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["x0"], nlohmann::json::parse("[" + x0 + "]"));
+  const std::vector<std::string> row = first_trace_row(dir / "trace.csv");
+  ASSERT_EQ(row.size(), 4u + 6u);
+  EXPECT_EQ(std::vector<std::string>(row.begin() + 4, row.end()),
+            (std::vector<std::string>{"1.5", "2", "0.25", "5", "30", "60"}));
+  // restart:* starts its first run there too.
+  const auto rdir = fresh_dir("x0_restart");
+  ASSERT_EQ(run("tune --controller smc --tuner restart:pagmo:compass_search --budget 15 --x0 " + x0 + " --out " +
+                rdir.string() + kShort)
+                .exit_code,
+            0);
+  const std::vector<std::string> rrow = first_trace_row(rdir / "trace.csv");
+  ASSERT_EQ(rrow.size(), row.size());
+  EXPECT_EQ(std::vector<std::string>(rrow.begin() + 4, rrow.end()), std::vector<std::string>(row.begin() + 4, row.end()));
+}
+
 TEST(Tune, CountsRolloutsWhoseStateWentNonFinite) {
   // λ_x = 1e200 makes every rollout blow up: each scores the finite penalty and is counted.
   const auto dir = fresh_dir("nonfinite");
@@ -91,6 +128,12 @@ TEST(Tune, RejectsBadInputWithExitCode2) {
       {"tune --tuner pso --budget 10 --bound lambda_x=3:1", "lambda_x"},
       {"tune --tuner pso --budget 10 --bound lambda_q=0:1", "lambda_q"},
       {"tune --tuner pso --budget 10 --controller xyz", "xyz"},
+      {"tune --tuner nlopt:LN_BOBYQA --budget 10 --x0 1,2", "--x0 has 2 values; controller smc has 6 parameters"},
+      {"tune --tuner nlopt:LN_BOBYQA --budget 10 --x0 1,2,1,5,30,200", "is outside its bounds [0, 150]"},
+      {"tune --tuner pso --budget 10 --x0 1,2,1,5,30,60", "tuner 'pso' does not start from a point"},
+      {"tune --tuner nlopt:LN_BOBYQA --budget 10 --x0 1,2,x,5,30,60", "--x0"},
+      {"tune --tuner pagmo:de --budget 10 --opt variant=11", "variant"},
+      {"tune --tuner restart:nlopt:LN_BOBYQA --budget 10 --opt foo=1", "unknown option 'foo'"},
   };
   for (const Case& c : cases) {
     const auto dir = fresh_dir("bad");
