@@ -45,8 +45,8 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--bound", opt->bounds, "override a parameter's bounds: name=lo:hi (repeatable)");
   cmd->add_option("--x0", opt->x0,
                   "start point v1,v2,... (one value per parameter, inside the bounds) of the tuners that start "
-                  "from a point: local NLopt/Ceres/pagmo methods, restart:*, pagmo:simulated_annealing "
-                  "(default: the box centre)")
+                  "from a point: local NLopt/Ceres/pagmo methods, restart:*, pagmo:simulated_annealing, "
+                  "NLopt CRS2/ISRES/ESCH/MLSL (default: the box centre)")
       ->delimiter(',');
   cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
                   "phi of the smoothed law used for gradients only (0 = exact law)")

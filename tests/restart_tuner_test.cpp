@@ -110,7 +110,8 @@ TEST(RestartTuner, TheFirstRunStartsAtX0) {
   EXPECT_EQ(s.trace.front().theta, *run.x0);
   EXPECT_EQ(s.initial_cost, s.trace.front().value);
   EXPECT_EQ(restart_start_points(Rastrigin3().bounds(), 1, 2, run.x0)[0], *run.x0);
-  run.x0 = Eigen::Vector2d(1.0, 2.0);
+  run.x0 = Eigen::VectorXd(2);
+  *run.x0 << 1.0, 2.0;  // (not = Vector2d(...): g++ 12 warns falsely, -Warray-bounds)
   try {
     run_tuner("restart:nlopt:LN_BOBYQA", Rastrigin3(), run);
     FAIL() << "no exception";

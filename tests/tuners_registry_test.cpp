@@ -208,17 +208,24 @@ TEST_P(EveryTunerErrors, GradientTunersRefuseAnObjectiveWithoutGradient) {
 }
 
 // The tuners that start from a point start from TunerRunOptions::x0 (the Ceres tuners up to
-// the rounding of their maps into the box), and refuse one outside the bounds.
+// the rounding of their maps into the box), and refuse one outside the bounds; the others
+// ignore it.
 TEST_P(EveryTunerErrors, StartsAtX0IfItStartsFromAPoint) {
-  if (!tuner_info(GetParam()).uses_start_point) GTEST_SKIP() << "no start point";
   const AnalyticObjective objective = Make(TestFunction::kSphere);
   TunerRunOptions run = RunWith(100);
   const Eigen::Vector3d x0(2.0, -1.0, 5.0);  // on a bound too
   run.x0 = x0;
   const Summary s = run_tuner(GetParam(), objective, run);
+  if (!tuner_info(GetParam()).uses_start_point) {
+    const Summary without = run_tuner(GetParam(), objective, RunWith(100));
+    ASSERT_EQ(s.trace.size(), without.trace.size());
+    for (std::size_t i = 0; i < s.trace.size(); ++i) EXPECT_EQ(s.trace[i].theta, without.trace[i].theta) << i;
+    return;
+  }
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(s.trace.front().theta[d], x0[d], 1e-12) << d;
   EXPECT_EQ(s.initial_cost, s.trace.front().value);
-  run.x0 = Eigen::Vector3d(2.0, -1.0, 5.5);
+  run.x0 = Eigen::VectorXd(3);
+  *run.x0 << 2.0, -1.0, 5.5;  // (not = Vector3d(...): g++ 12 warns falsely, -Warray-bounds)
   try {
     run_tuner(GetParam(), objective, run);
     FAIL() << "no exception";

@@ -275,7 +275,7 @@ std::vector<TunerEntry> nlopt_tuner_entries() {
     out.push_back({{"nlopt:" + name,
                     "NLopt " + a.description +
                         " (--opt xtol_rel, ftol_rel, ftol_abs, population, initial_step_fraction, local_*)",
-                    a.uses_gradient, a.global && name != "GN_DIRECT_L", !a.global, !a.global},
+                    a.uses_gradient, a.global && name != "GN_DIRECT_L", name != "GN_DIRECT_L", !a.global},
                    [name](const OptionMap& m) { nlopt_options(name, m); },
                    [name](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
                      return run_nlopt(f, run, nlopt_options(name, m));

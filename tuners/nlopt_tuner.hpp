@@ -1,7 +1,8 @@
 // Any of a table of NLopt algorithms as a tuner ("nlopt:LN_BOBYQA", ...), SPEC §6.
 //
-// - Start point: TunerRunOptions::x0, default the centre of the bounds (the global GN_
-//   methods mostly ignore it; only the local LN_/LD_ entries say they use it).
+// - Start point: TunerRunOptions::x0, default the centre of the bounds. The local LN_/LD_
+//   methods start there; CRS2, ISRES, ESCH and MLSL evaluate it first, as one member of
+//   their initial population; DIRECT-L ignores it (TunerInfo::uses_start_point says so).
 // - Budget: maxeval is set to the budget, but NLopt treats maxeval as soft, so the
 //   EvaluationBudget is the authority: a refused evaluation calls force_stop and the run
 //   ends as "budget exhausted" (not an error).

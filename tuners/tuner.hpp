@@ -28,8 +28,8 @@ struct TunerRunOptions {
   ProgressCallback progress;  // optional; at most ~10 calls per second, plus a final one
   // Start point of the tuners that start from one point (TunerInfo::uses_start_point: the
   // local NLopt methods, the Ceres tuners, pagmo's compass search and simulated annealing,
-  // restart:*'s first run); without it they start at the centre of the box (simulated
-  // annealing at a random point). Must have the objective's dimension and lie inside its
+  // restart:*'s first run; NLopt's CRS2, ISRES, ESCH and MLSL evaluate it first); without it
+  // they start at the centre of the box (simulated annealing at a random point). Must have the objective's dimension and lie inside its
   // bounds (checked when the run starts); the other tuners ignore it.
   std::optional<Eigen::VectorXd> x0;
 
