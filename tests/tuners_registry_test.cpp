@@ -207,6 +207,33 @@ TEST_P(EveryTunerErrors, GradientTunersRefuseAnObjectiveWithoutGradient) {
   }
 }
 
+// The tuners that start from a point start from TunerRunOptions::x0 (the Ceres tuners up to
+// the rounding of their maps into the box), and refuse one outside the bounds; the others
+// ignore it.
+TEST_P(EveryTunerErrors, StartsAtX0IfItStartsFromAPoint) {
+  const AnalyticObjective objective = Make(TestFunction::kSphere);
+  TunerRunOptions run = RunWith(100);
+  const Eigen::Vector3d x0(2.0, -1.0, 5.0);  // on a bound too
+  run.x0 = x0;
+  const Summary s = run_tuner(GetParam(), objective, run);
+  if (!tuner_info(GetParam()).uses_start_point) {
+    const Summary without = run_tuner(GetParam(), objective, RunWith(100));
+    ASSERT_EQ(s.trace.size(), without.trace.size());
+    for (std::size_t i = 0; i < s.trace.size(); ++i) EXPECT_EQ(s.trace[i].theta, without.trace[i].theta) << i;
+    return;
+  }
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(s.trace.front().theta[d], x0[d], 1e-12) << d;
+  EXPECT_EQ(s.initial_cost, s.trace.front().value);
+  run.x0 = Eigen::VectorXd(3);
+  *run.x0 << 2.0, -1.0, 5.5;  // (not = Vector3d(...): g++ 12 warns falsely, -Warray-bounds)
+  try {
+    run_tuner(GetParam(), objective, run);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "x0[2] = 5.5 is outside the bounds [-5, 5]");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(tuners_registry, EveryTunerErrors, ::testing::ValuesIn(tuner_names()),
                          [](const auto& info) {
                            std::string name = info.param;
@@ -244,7 +271,32 @@ TEST(tuners_registry, ListsEveryRequiredTunerWithADescription) {
                                              "ceres:trust_region",
                                              "ceres:trust_region_numeric",
                                              "ceres:lbfgs",
-                                             "ceres:lbfgs_numeric"};
+                                             "ceres:lbfgs_numeric",
+                                             "pagmo:cmaes",
+                                             "pagmo:xnes",
+                                             "pagmo:de",
+                                             "pagmo:sade",
+                                             "pagmo:de1220",
+                                             "pagmo:pso_gen",
+                                             "pagmo:sga",
+                                             "pagmo:bee_colony",
+                                             "pagmo:gwo",
+                                             "pagmo:sea",
+                                             "pagmo:simulated_annealing",
+                                             "pagmo:compass_search",
+                                             "pagmo:ihs",
+                                             "pagmo:ipop_cmaes",
+                                             "restart:nlopt:LN_BOBYQA",
+                                             "restart:nlopt:LN_NELDERMEAD",
+                                             "restart:nlopt:LN_SBPLX",
+                                             "restart:nlopt:LN_COBYLA",
+                                             "restart:nlopt:LD_LBFGS",
+                                             "restart:nlopt:LD_MMA",
+                                             "restart:ceres:trust_region",
+                                             "restart:ceres:trust_region_numeric",
+                                             "restart:ceres:lbfgs",
+                                             "restart:ceres:lbfgs_numeric",
+                                             "restart:pagmo:compass_search"};
   EXPECT_EQ(tuner_names(), required);
   for (const TunerInfo& info : tuner_catalog()) EXPECT_FALSE(info.description.empty()) << info.name;
 }

@@ -18,6 +18,8 @@ struct TunerInfo {
   std::string description;  // one line
   bool uses_gradient;       // needs Objective::has_gradient()
   bool stochastic;          // may depend on the seed
+  bool uses_start_point;    // starts from TunerRunOptions::x0 (the box centre without it)
+  bool local;               // a local search from that point: restart:<name> is registered for it
 };
 
 using TunerRunFunction = std::function<Summary(const Objective&, const TunerRunOptions&, const OptionMap&)>;
@@ -35,5 +37,6 @@ std::vector<TunerEntry> pso_tuner_entries();
 std::vector<TunerEntry> random_search_tuner_entries();
 std::vector<TunerEntry> nlopt_tuner_entries();
 std::vector<TunerEntry> ceres_tuner_entries();
+std::vector<TunerEntry> pagmo_tuner_entries();
 
 }  // namespace auvtune::tuners
