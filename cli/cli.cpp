@@ -58,6 +58,8 @@ int run_cli(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);  // prints the version, exit 0
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;

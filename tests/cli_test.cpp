@@ -128,3 +128,13 @@ TEST(Simulate, FailedRunLeavesNoTraceFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
+  const auvtune::testing::CliRun r = auvtune::testing::run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("auvtune 0.2.0"), std::string::npos) << r.output;
+}
+
+}  // namespace
