@@ -87,8 +87,9 @@ auvtune_layer(objectives
 # experiments/: tuning runs, tournaments, reproduction studies; write CSV/JSON.
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
-          experiments/reproduce_run.cpp experiments/parameters_io.cpp
+          experiments/reproduce_run.cpp experiments/parameters_io.cpp experiments/run_store.cpp
   DEPS auvtune_objectives nlohmann_json::nlohmann_json)
+target_compile_definitions(auvtune_experiments PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
 if(MPI_CXX_FOUND)
   target_link_libraries(auvtune_experiments PUBLIC MPI::MPI_CXX)
   target_compile_definitions(auvtune_experiments PUBLIC AUVTUNE_HAVE_MPI=1)

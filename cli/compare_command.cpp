@@ -15,6 +15,7 @@
 #include "reports/compare_report.hpp"
 #include "experiments/compare_runner.hpp"
 #include "closed_loop/scenario_file.hpp"
+#include <nlohmann/json.hpp>
 #include "tuners/tuner_registry.hpp"
 
 namespace auvtune {
@@ -93,16 +94,21 @@ CompareConfig make_config(const CompareOptions& o) {
 }
 
 void run_compare(const CompareOptions& o) {
-  const CompareConfig config = make_config(o);
-  if (!o.worker_run.empty()) {  // a worker process: one run, then exit
-    execute_run(config, parse_run_id(o.worker_run));
+  if (!o.worker_run.empty()) {  // a worker process: one run (its job on stdin), then exit
+    run_worker_job(std::cin);
     return;
   }
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const MpiSession mpi;
+  CompareConfig config = make_config(o);
+  if (mpi.size() > 1) {  // every rank runs with rank 0's resolved scenario
+    const nlohmann::json a = nlohmann::json::parse(mpi.broadcast(nlohmann::json(scenario_assignments(config.scenario)).dump()));
+    config.scenario = load_scenario("", a.get<std::vector<std::string>>());
+  }
+  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   const auto start = std::chrono::steady_clock::now();
   const std::string started = utc_now();
 
+  if (o.resume || o.report_only) check_tournament(config);
   const std::vector<RunSpec> plan = plan_runs(config);
   std::vector<RunSpec> pending;
   int on_disk = 0;
@@ -114,6 +120,7 @@ void run_compare(const CompareOptions& o) {
     throw std::invalid_argument("--out " + config.out_dir.string() + " already holds " + std::to_string(on_disk) +
                                 " finished runs of this tournament: add --resume to continue it (finished runs are "
                                 "skipped), or use another --out");
+  if (mpi.rank() == 0 && !o.report_only) write_tournament(config);
   std::string execution;
   int executed = 0;
   const bool quiet_rank = o.quiet || mpi.rank() != 0;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "support/format.hpp"
+
 namespace auvtune {
 namespace {
 
@@ -18,6 +20,7 @@ struct Field {
   std::string help;
   std::function<void(Scenario&, double)> set_number;           // kNumber, kInteger
   std::function<void(Scenario&, const std::string&)> set_text;  // kText
+  std::function<std::string(const Scenario&)> get;             // the value as --set would take it
 };
 
 std::string fmt(double v) {
@@ -31,46 +34,54 @@ std::string fmt(double v) {
   throw std::invalid_argument(where + ": " + what);
 }
 
-Field number(std::string key, std::string help, std::function<void(Scenario&, double)> set) {
-  return Field{std::move(key), Kind::kNumber, std::move(help), std::move(set), nullptr};
+// Each field is written once: its setter and its getter (a double read back in the
+// shortest round-trip form, so get → --set reproduces the value bit for bit).
+Field number(std::string key, std::string help, std::function<void(Scenario&, double)> set,
+             std::function<double(const Scenario&)> get) {
+  return Field{std::move(key), Kind::kNumber, std::move(help), std::move(set), nullptr,
+               [get](const Scenario& s) { return format_double(get(s)); }};
 }
-Field integer(std::string key, std::string help, std::function<void(Scenario&, double)> set) {
-  return Field{std::move(key), Kind::kInteger, std::move(help), std::move(set), nullptr};
+Field integer(std::string key, std::string help, std::function<void(Scenario&, double)> set,
+              std::function<std::uint64_t(const Scenario&)> get) {
+  return Field{std::move(key), Kind::kInteger, std::move(help), std::move(set), nullptr,
+               [get](const Scenario& s) { return std::to_string(get(s)); }};
 }
-Field text(std::string key, std::string help, std::function<void(Scenario&, const std::string&)> set) {
-  return Field{std::move(key), Kind::kText, std::move(help), nullptr, std::move(set)};
+Field text(std::string key, std::string help, std::function<void(Scenario&, const std::string&)> set,
+           std::function<std::string(const Scenario&)> get) {
+  return Field{std::move(key), Kind::kText, std::move(help), nullptr, std::move(set), std::move(get)};
 }
 
 const std::vector<Field>& schema() {
   static const std::vector<Field> fields = [] {
     std::vector<Field> f;
     const char* ch[3] = {"x", "y", "psi"};
-    f.push_back(text("name", "scenario name (reports)", [](Scenario& s, const std::string& v) { s.name = v; }));
+    f.push_back(text("name", "scenario name (reports)", [](Scenario& s, const std::string& v) { s.name = v; },
+                       [](const Scenario& s) { return s.name; }));
     // Initial state (SPEC §2).
     for (int i = 0; i < 3; ++i) {
       const std::string unit = i < 2 ? "m" : "rad";
       f.push_back(number(std::string("initial.") + ch[i], "ζ(0) " + std::string(ch[i]) + " (" + unit + ")",
-                         [i](Scenario& s, double v) { s.pose0[i] = v; }));
+                         [i](Scenario& s, double v) { s.pose0[i] = v; }, [i](const Scenario& s) { return s.pose0[i]; }));
     }
     const char* nu[3] = {"u", "v", "r"};
     for (int i = 0; i < 3; ++i) {
       const std::string unit = i < 2 ? "m/s" : "rad/s";
       f.push_back(number(std::string("initial.") + nu[i], "ν(0) " + std::string(nu[i]) + " (" + unit + ")",
-                         [i](Scenario& s, double v) { s.nu0[i] = v; }));
+                         [i](Scenario& s, double v) { s.nu0[i] = v; }, [i](const Scenario& s) { return s.nu0[i]; }));
     }
     // Reference (SPEC §2).
-    f.push_back(number("reference.x_speed", "x_d = x_speed·t (m/s)", [](Scenario& s, double v) { s.reference.x_speed_mps = v; }));
-    f.push_back(number("reference.y_amplitude", "y_d = A sin(ωt): A (m)", [](Scenario& s, double v) { s.reference.y_amplitude_m = v; }));
-    f.push_back(number("reference.y_omega", "y_d = A sin(ωt): ω (rad/s)", [](Scenario& s, double v) { s.reference.y_omega_radps = v; }));
-    f.push_back(number("reference.psi", "ψ_d (rad)", [](Scenario& s, double v) { s.reference.psi_rad = v; }));
+    f.push_back(number("reference.x_speed", "x_d = x_speed·t (m/s)", [](Scenario& s, double v) { s.reference.x_speed_mps = v; }, [](const Scenario& s) { return s.reference.x_speed_mps; }));
+    f.push_back(number("reference.y_amplitude", "y_d = A sin(ωt): A (m)", [](Scenario& s, double v) { s.reference.y_amplitude_m = v; }, [](const Scenario& s) { return s.reference.y_amplitude_m; }));
+    f.push_back(number("reference.y_omega", "y_d = A sin(ωt): ω (rad/s)", [](Scenario& s, double v) { s.reference.y_omega_radps = v; }, [](const Scenario& s) { return s.reference.y_omega_radps; }));
+    f.push_back(number("reference.psi", "ψ_d (rad)", [](Scenario& s, double v) { s.reference.psi_rad = v; }, [](const Scenario& s) { return s.reference.psi_rad; }));
     // Simulation.
-    f.push_back(number("simulation.step", "RK4 step h (s)", [](Scenario& s, double v) { s.step_s = v; }));
-    f.push_back(number("simulation.horizon", "horizon T (s), a whole number of steps", [](Scenario& s, double v) { s.horizon_s = v; }));
+    f.push_back(number("simulation.step", "RK4 step h (s)", [](Scenario& s, double v) { s.step_s = v; }, [](const Scenario& s) { return s.step_s; }));
+    f.push_back(number("simulation.horizon", "horizon T (s), a whole number of steps", [](Scenario& s, double v) { s.horizon_s = v; }, [](const Scenario& s) { return s.horizon_s; }));
     f.push_back(text("simulation.mode", "continuous | sampled", [](Scenario& s, const std::string& v) {
       if (v == "continuous") s.mode = ControllerMode::kContinuous;
       else if (v == "sampled") s.mode = ControllerMode::kSampled;
       else throw std::invalid_argument("must be 'continuous' or 'sampled', got '" + v + "'");
-    }));
+    }, [](const Scenario& s) { return std::string(s.mode == ControllerMode::kSampled ? "sampled" : "continuous"); }));
     // Plant (Table 2 with Fossen's signs) and model mismatch.
     struct P { const char* key; double AuvParameters::*member; const char* help; };
     const P params[] = {
@@ -83,52 +94,54 @@ const std::vector<Field>& schema() {
     for (const P& p : params) {
       auto member = p.member;
       f.push_back(number(std::string("plant.") + p.key, std::string("vehicle ") + p.help + "; also the controller's model",
-                         [member](Scenario& s, double v) { s.plant.*member = v; s.controller_model.*member = v; }));
+                         [member](Scenario& s, double v) { s.plant.*member = v; s.controller_model.*member = v; },
+                         [member](const Scenario& s) { return s.plant.*member; }));
     }
     f.push_back(number("plant.mass_scale", "model mismatch: simulated inertia × this, controller keeps nominal",
-                       [](Scenario& s, double v) { s.plant_mass_scale = v; }));
+                       [](Scenario& s, double v) { s.plant_mass_scale = v; }, [](const Scenario& s) { return s.plant_mass_scale; }));
     f.push_back(number("plant.damping_scale", "model mismatch: simulated damping × this, controller keeps nominal",
-                       [](Scenario& s, double v) { s.plant_damping_scale = v; }));
+                       [](Scenario& s, double v) { s.plant_damping_scale = v; }, [](const Scenario& s) { return s.plant_damping_scale; }));
     // Disturbances (SPEC §5).
     f.push_back(number("disturbance.level", "E = level · N(0, I) per step (N, N, N·m); 0 = none",
-                       [](Scenario& s, double v) { s.disturbance.level = v; }));
+                       [](Scenario& s, double v) { s.disturbance.level = v; }, [](const Scenario& s) { return s.disturbance.level; }));
     f.push_back(integer("disturbance.seed", "seed of the disturbance noise", [](Scenario& s, double v) {
       s.disturbance.seed = static_cast<std::uint64_t>(v);
-    }));
-    f.push_back(number("disturbance.current_speed", "constant ocean current (m/s)", [](Scenario& s, double v) { s.disturbance.current_speed_mps = v; }));
-    f.push_back(number("disturbance.current_direction", "current direction, earth frame (rad)", [](Scenario& s, double v) { s.disturbance.current_direction_rad = v; }));
+    }, [](const Scenario& s) { return s.disturbance.seed; }));
+    f.push_back(number("disturbance.current_speed", "constant ocean current (m/s)", [](Scenario& s, double v) { s.disturbance.current_speed_mps = v; }, [](const Scenario& s) { return s.disturbance.current_speed_mps; }));
+    f.push_back(number("disturbance.current_direction", "current direction, earth frame (rad)", [](Scenario& s, double v) { s.disturbance.current_direction_rad = v; }, [](const Scenario& s) { return s.disturbance.current_direction_rad; }));
     const char* tau[3] = {"tau_max_surge", "tau_max_sway", "tau_max_yaw"};
     for (int i = 0; i < 3; ++i)
       f.push_back(number(std::string("actuator.") + tau[i], "actuator saturation |τ| ≤ this (N or N·m); 0 = none",
-                         [i](Scenario& s, double v) { s.disturbance.tau_max[i] = v; }));
+                         [i](Scenario& s, double v) { s.disturbance.tau_max[i] = v; }, [i](const Scenario& s) { return s.disturbance.tau_max[i]; }));
     // Controller options (SPEC §4).
     f.push_back(text("controller.surface", "proportional (s = ė + Λe) | integral (s = ė + Λ∫e, as printed; SMC only)",
                      [](Scenario& s, const std::string& v) {
       if (v == "proportional") s.surface = SurfaceKind::kProportional;
       else if (v == "integral") s.surface = SurfaceKind::kIntegral;
       else throw std::invalid_argument("must be 'proportional' or 'integral', got '" + v + "'");
-    }));
+    }, [](const Scenario& s) { return std::string(s.surface == SurfaceKind::kIntegral ? "integral" : "proportional"); }));
     f.push_back(number("controller.boundary_layer", "φ: 0 = sign(s) (paper); > 0 = sat(s/φ), smoothed law for gradient tuners",
-                       [](Scenario& s, double v) { s.boundary_layer = v; }));
+                       [](Scenario& s, double v) { s.boundary_layer = v; }, [](const Scenario& s) { return s.boundary_layer; }));
     // Fuzzy scheduler (SPEC §4).
     for (int i = 0; i < 3; ++i) {
-      f.push_back(number(std::string("fuzzy.s_range_") + ch[i], "S: a = min(|s|/S, 1)", [i](Scenario& s, double v) { s.fuzzy.s_range[i] = v; }));
-      f.push_back(number(std::string("fuzzy.sdot_range_") + ch[i], "Ṡ: b = min(|ṡ|/Ṡ, 1)", [i](Scenario& s, double v) { s.fuzzy.sdot_range[i] = v; }));
+      f.push_back(number(std::string("fuzzy.s_range_") + ch[i], "S: a = min(|s|/S, 1)", [i](Scenario& s, double v) { s.fuzzy.s_range[i] = v; }, [i](const Scenario& s) { return s.fuzzy.s_range[i]; }));
+      f.push_back(number(std::string("fuzzy.sdot_range_") + ch[i], "Ṡ: b = min(|ṡ|/Ṡ, 1)", [i](Scenario& s, double v) { s.fuzzy.sdot_range[i] = v; }, [i](const Scenario& s) { return s.fuzzy.sdot_range[i]; }));
     }
-    f.push_back(number("fuzzy.lambda_min", "λ output universe, lower", [](Scenario& s, double v) { s.fuzzy.lambda_lo = v; }));
-    f.push_back(number("fuzzy.lambda_max", "λ output universe, upper", [](Scenario& s, double v) { s.fuzzy.lambda_hi = v; }));
-    f.push_back(number("fuzzy.k_min", "k output universe, lower", [](Scenario& s, double v) { s.fuzzy.k_lo = v; }));
-    f.push_back(number("fuzzy.k_max", "k output universe, upper", [](Scenario& s, double v) { s.fuzzy.k_hi = v; }));
+    f.push_back(number("fuzzy.lambda_min", "λ output universe, lower", [](Scenario& s, double v) { s.fuzzy.lambda_lo = v; }, [](const Scenario& s) { return s.fuzzy.lambda_lo; }));
+    f.push_back(number("fuzzy.lambda_max", "λ output universe, upper", [](Scenario& s, double v) { s.fuzzy.lambda_hi = v; }, [](const Scenario& s) { return s.fuzzy.lambda_hi; }));
+    f.push_back(number("fuzzy.k_min", "k output universe, lower", [](Scenario& s, double v) { s.fuzzy.k_lo = v; }, [](const Scenario& s) { return s.fuzzy.k_lo; }));
+    f.push_back(number("fuzzy.k_max", "k output universe, upper", [](Scenario& s, double v) { s.fuzzy.k_hi = v; }, [](const Scenario& s) { return s.fuzzy.k_hi; }));
     f.push_back(text("fuzzy.centroid", "exact (analytic) | sampled (reference mode)", [](Scenario& s, const std::string& v) {
       if (v == "exact") s.fuzzy.centroid = CentroidKind::kExact;
       else if (v == "sampled") s.fuzzy.centroid = CentroidKind::kSampled;
       else throw std::invalid_argument("must be 'exact' or 'sampled', got '" + v + "'");
-    }));
+    }, [](const Scenario& s) { return std::string(s.fuzzy.centroid == CentroidKind::kSampled ? "sampled" : "exact"); }));
     f.push_back(integer("fuzzy.centroid_samples", "points of the sampled centroid (MATLAB: 101)",
                         [](Scenario& s, double v) {
                           // Clamped before the cast (no overflow); validate_scenario rejects > 10^7.
                           s.fuzzy.centroid_samples = static_cast<int>(std::min(v, 1e9));
-                        }));
+                        },
+                        [](const Scenario& s) { return static_cast<std::uint64_t>(s.fuzzy.centroid_samples); }));
     return f;
   }();
   return fields;
@@ -266,6 +279,14 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   validate_scenario(s);
   return s;
 }
+
+std::vector<std::string> scenario_assignments(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const Field& f : schema()) out.push_back(f.key + "=" + f.get(s));
+  return out;
+}
+
+std::string resolve_scenario_key(const std::string& key) { return find_field(key, "scenario key").key; }
 
 std::vector<std::pair<std::string, std::string>> scenario_keys() {
   std::vector<std::pair<std::string, std::string>> out;

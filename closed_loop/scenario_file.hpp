@@ -18,6 +18,17 @@ namespace auvtune {
 // that is not a whole number of steps, and every other out-of-range setting.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// Every key with its value in `scenario` as "key=value", values in the shortest
+// round-trip form: load_scenario("", scenario_assignments(s)) rebuilds s bit for bit
+// (the resolved scenario a compare hands to its worker processes). The plant's keys set
+// the controller's model too, so a scenario whose controller_model differs from its
+// plant is not representable (load_scenario never makes one).
+std::vector<std::string> scenario_assignments(const Scenario& scenario);
+
+// The full dotted name of `key` (a dotted key or a unique leaf such as "horizon");
+// throws std::invalid_argument for an unknown or ambiguous key.
+std::string resolve_scenario_key(const std::string& key);
+
 // Every key a scenario file may hold, with its one-line description.
 std::vector<std::pair<std::string, std::string>> scenario_keys();
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "support/atomic_file.hpp"
+#include "experiments/run_store.hpp"
 #include "experiments/tuning_run.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
@@ -39,8 +40,6 @@ std::vector<RunSpec> plan_runs(const CompareConfig& config) {
   return out;
 }
 
-namespace {
-
 TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   TuningRequest r;
   r.family = run.family;
@@ -52,6 +51,8 @@ TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   r.validate = true;
   return r;
 }
+
+namespace {
 
 // eval,wall_time_s,value,best_so_far at each improvement of best-so-far and at the last row.
 std::string best_so_far_csv(const std::vector<int>& eval, const std::vector<double>& time_s,
@@ -104,29 +105,78 @@ void read_progress(const std::filesystem::path& path, RunRecord* r) {
 
 }  // namespace
 
+nlohmann::json run_key_of(const CompareConfig& config, const RunSpec& run) { return run_key(request_of(config, run)); }
+
+namespace {
+
+// Throws std::invalid_argument unless `j` (a summary.json or failed.json) was made with
+// the run key this compare asks for.
+void check_run_key(const CompareConfig& config, const RunSpec& run, const std::filesystem::path& file,
+                   const nlohmann::json& j) {
+  const nlohmann::json wanted = run_key_of(config, run);
+  const std::string hint = " (use another --out)";
+  if (!j.contains("run_key"))
+    throw std::invalid_argument("run " + run.id() + " in " + file.string() +
+                                " has no run key (made by an older auvtune): it cannot be told apart from a run with "
+                                "other settings" + hint);
+  if (j.value("fingerprint", std::string()) == fingerprint(wanted) && j["run_key"] == wanted) return;
+  std::string diff = first_difference(j["run_key"], wanted);
+  if (diff.empty()) diff = "fingerprint: " + j.value("fingerprint", std::string()) + " on disk, " + fingerprint(wanted) + " now";
+  throw std::invalid_argument("run " + run.id() + " in " + file.string() + " was made with other settings: " + diff +
+                              hint);
+}
+
+}  // namespace
+
 RunState run_state(const CompareConfig& config, const RunSpec& run) {
   const std::filesystem::path dir = run_dir(config, run);
   if (std::filesystem::exists(dir / "summary.json")) {
-    const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
-    auto mismatch = [&](const std::string& what, const std::string& have, const std::string& want) {
-      throw std::invalid_argument("run " + run.id() + " in " + dir.string() + " was made with " + what + " " + have +
-                                  ", this compare asks for " + want +
-                                  " (use another --out, or delete that run directory)");
-    };
-    if (j.value("budget", 0) != config.budget)
-      mismatch("budget", std::to_string(j.value("budget", 0)), std::to_string(config.budget));
-    if (j.value("seed", 0) != run.seed) mismatch("seed", std::to_string(j.value("seed", 0)), std::to_string(run.seed));
-    if (j.value("step_s", 0.0) != config.scenario.step_s)
-      mismatch("step", tuners::format_double(j.value("step_s", 0.0)), tuners::format_double(config.scenario.step_s));
-    if (j.value("horizon_s", 0.0) != config.scenario.horizon_s)
-      mismatch("horizon", tuners::format_double(j.value("horizon_s", 0.0)),
-               tuners::format_double(config.scenario.horizon_s));
-    if (j.value("scenario", std::string()) != config.scenario.name)
-      mismatch("scenario", j.value("scenario", std::string()), config.scenario.name);
+    check_run_key(config, run, dir / "summary.json", nlohmann::json::parse(read_file(dir / "summary.json")));
     return RunState::kFinished;
   }
-  if (std::filesystem::exists(dir / "failed.json")) return RunState::kFailed;
+  if (std::filesystem::exists(dir / "failed.json")) {
+    const nlohmann::json j = nlohmann::json::parse(read_file(dir / "failed.json"));
+    if (j.contains("run_key")) check_run_key(config, run, dir / "failed.json", j);
+    return RunState::kFailed;
+  }
   return RunState::kPending;
+}
+
+std::filesystem::path tournament_file(const CompareConfig& config) { return config.out_dir / "compare.json"; }
+
+nlohmann::json tournament_key(const CompareConfig& config) {
+  nlohmann::json j;
+  j["format"] = kRunFormat;
+  j["code_version"] = project_version();
+  j["budget"] = config.budget;
+  j["scenario"] = scenario_to_json(config.scenario);
+  return j;
+}
+
+void check_tournament(const CompareConfig& config) {
+  const std::filesystem::path file = tournament_file(config);
+  if (!std::filesystem::exists(file)) return;
+  const nlohmann::json j = nlohmann::json::parse(read_file(file));
+  const nlohmann::json wanted = tournament_key(config);
+  if (j.contains("key") && j["key"] == wanted) return;
+  const std::string diff = j.contains("key") ? first_difference(j["key"], wanted) : "key: (absent) on disk";
+  throw std::invalid_argument("--out " + config.out_dir.string() + " holds a tournament made with other settings (" +
+                              file.string() + "): " + diff +
+                              " (use another --out)");
+}
+
+void write_tournament(const CompareConfig& config) {
+  nlohmann::json j;
+  j["key"] = tournament_key(config);
+  j["fingerprint"] = fingerprint(j["key"]);
+  std::vector<std::string> controllers;
+  for (ControllerFamily f : config.controllers) controllers.push_back(family_name(f));
+  j["controllers"] = controllers;
+  j["tuners"] = config.tuners;
+  j["seeds"] = config.seeds;
+  j["scenario_file"] = config.scenario_file;
+  j["overrides"] = config.overrides;
+  write_file_atomically(tournament_file(config), j.dump(2) + "\n");
 }
 
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message) {
@@ -136,15 +186,20 @@ void write_failed(const CompareConfig& config, const RunSpec& run, const std::st
   j["seed"] = run.seed;
   j["budget"] = config.budget;
   j["message"] = message;
+  j["run_key"] = run_key_of(config, run);
+  j["fingerprint"] = fingerprint(j["run_key"]);
   write_file_atomically(run_dir(config, run) / "failed.json", j.dump(2) + "\n");
 }
 
-bool execute_run(const CompareConfig& config, const RunSpec& run) {
+bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint) {
   if (!config.crash_run.empty() && config.crash_run == run.id()) std::abort();  // test hook
   try {
     if (!config.fail_run.empty() && config.fail_run == run.id())
       throw std::runtime_error("injected failure (--fail-run " + run.id() + ")");
     const TuningRequest request = request_of(config, run);
+    if (!expected_fingerprint.empty() && fingerprint(run_key(request)) != expected_fingerprint)
+      throw std::logic_error("the worker's run key differs from the one its parent planned (" +
+                             fingerprint(run_key(request)) + " vs " + expected_fingerprint + ")");
     const tuners::Summary s = run_tuning(request);
     std::vector<int> eval;
     std::vector<double> time_s, value, best;

@@ -24,6 +24,7 @@
 
 #include "closed_loop/controller_family.hpp"
 #include "closed_loop/scenario.hpp"
+#include "experiments/tuning_run.hpp"
 
 namespace auvtune {
 
@@ -55,16 +56,28 @@ std::filesystem::path run_dir(const CompareConfig& config, const RunSpec& run);
 // tuner first), so that a partial tournament holds whole seeds.
 std::vector<RunSpec> plan_runs(const CompareConfig& config);
 
+// The tuning request of one run of the tournament, and its run key (run_store.hpp).
+TuningRequest request_of(const CompareConfig& config, const RunSpec& run);
+nlohmann::json run_key_of(const CompareConfig& config, const RunSpec& run);
+
 enum class RunState { kPending, kFinished, kFailed };
 // Finished: summary.json exists; failed: failed.json exists. Throws std::invalid_argument
-// if a finished run was made with a different budget, seed, scenario step or horizon
-// (a --resume into a directory of another tournament).
+// naming the first differing field if the run on disk was made with another run key
+// (another scenario, budget, seed, tuner options, code version, ...): a --resume into a
+// directory of another tournament.
 RunState run_state(const CompareConfig& config, const RunSpec& run);
+
+// DIR/compare.json: the settings every run of the tournament shares (format, code
+// version, budget, the resolved scenario), plus the lists it was last run with.
+// check_tournament throws std::invalid_argument naming the first differing field.
+void check_tournament(const CompareConfig& config);
+void write_tournament(const CompareConfig& config);
 
 // Executes one run in this process and writes its directory (summary.json, trace.csv,
 // best_so_far.csv, or failed.json if it throws). Never throws for a failing run.
-// Returns true if the run succeeded.
-bool execute_run(const CompareConfig& config, const RunSpec& run);
+// Returns true if the run succeeded. A non-empty `expected_fingerprint` (what the parent
+// planned) must equal the run's own, else the run fails.
+bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint = "");
 
 // failed.json with `message`.
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message);

@@ -9,11 +9,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <fcntl.h>
+#include <iterator>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "support/atomic_file.hpp"
+#include "closed_loop/scenario_file.hpp"
+#include "experiments/run_store.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
 
@@ -37,6 +41,31 @@ RunSpec parse_run_id(const std::string& id) {
     throw std::invalid_argument("run id '" + id + "': seed must be an integer");
   }
   return r;
+}
+
+nlohmann::json worker_job(const CompareConfig& config, const RunSpec& run) {
+  nlohmann::json j;
+  j["run"] = run.id();
+  j["fingerprint"] = fingerprint(run_key_of(config, run));
+  j["out_dir"] = config.out_dir.string();
+  j["budget"] = config.budget;
+  j["scenario"] = scenario_assignments(config.scenario);
+  j["fail_run"] = config.fail_run;
+  j["crash_run"] = config.crash_run;
+  return j;
+}
+
+bool run_worker_job(std::istream& in) {
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const nlohmann::json j = nlohmann::json::parse(text);
+  CompareConfig config;
+  config.out_dir = j.at("out_dir").get<std::string>();
+  config.budget = j.at("budget").get<int>();
+  config.scenario = load_scenario("", j.at("scenario").get<std::vector<std::string>>());
+  config.fail_run = j.value("fail_run", std::string());
+  config.crash_run = j.value("crash_run", std::string());
+  const RunSpec run = parse_run_id(j.at("run").get<std::string>());
+  return execute_run(config, run, j.at("fingerprint").get<std::string>());
 }
 
 namespace {
@@ -87,7 +116,7 @@ void report_done(const CompareConfig& config, const RunSpec& run, int done, int 
 }  // namespace
 
 int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet) {
-  const std::vector<std::string> base = own_command_line();
+  const std::string argv0 = own_command_line().front();
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -103,22 +132,37 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
   const pid_t parent = ::getpid();
   while ((next < pending.size() || !active.empty()) && !g_stop_signal) {
     while (next < pending.size() && static_cast<int>(active.size()) < processes && !g_stop_signal) {
-      std::vector<std::string> args = base;
-      args.push_back("--worker-run");
-      args.push_back(pending[next].id());
+      // The worker gets the resolved settings on its stdin (never re-reads the scenario
+      // file): written into a pipe before the fork, so the write cannot block or SIGPIPE.
+      std::vector<std::string> args = {argv0, "compare", "--worker-run", pending[next].id()};
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
+      const std::string job = worker_job(config, pending[next]).dump();
+      int fds[2];
+      if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
+      if (::fcntl(fds[1], F_GETPIPE_SZ) < static_cast<int>(job.size()) &&
+          ::fcntl(fds[1], F_SETPIPE_SZ, static_cast<int>(job.size())) < static_cast<int>(job.size()))
+        throw std::runtime_error("worker job of " + std::to_string(job.size()) + " bytes does not fit a pipe");
+      for (std::size_t done_bytes = 0; done_bytes < job.size();) {
+        const ssize_t n = ::write(fds[1], job.data() + done_bytes, job.size() - done_bytes);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw std::runtime_error(std::string("writing the worker job failed: ") + std::strerror(errno));
+        done_bytes += static_cast<std::size_t>(n);
+      }
+      ::close(fds[1]);
       std::fflush(nullptr);
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
       if (pid == 0) {
         ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (::getppid() != parent) ::_exit(127);
+        ::dup2(fds[0], 0);  // dup2 clears O_CLOEXEC on the new descriptor
         ::execv("/proc/self/exe", argv.data());
         std::fprintf(stderr, "compare: exec failed: %s\n", std::strerror(errno));
         ::_exit(127);
       }
+      ::close(fds[0]);
       active[pid] = next++;
     }
     int status = 0;
@@ -180,6 +224,19 @@ MpiSession::~MpiSession() {
 #ifdef AUVTUNE_HAVE_MPI
   if (active_) MPI_Finalize();
 #endif
+}
+
+std::string MpiSession::broadcast(const std::string& text) const {
+#ifdef AUVTUNE_HAVE_MPI
+  if (active_) {
+    unsigned long long size = text.size();
+    MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    std::string out = rank_ == 0 ? text : std::string(size, '\0');
+    MPI_Bcast(out.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+    return out;
+  }
+#endif
+  return text;
 }
 
 void MpiSession::barrier() const {

@@ -1,9 +1,9 @@
 // Draining the tournament's run queue (`auvtune compare`).
 //
 // On one machine: a pool of worker *processes*, one run per process, at most `processes`
-// at a time. Each worker is this binary re-executed (/proc/self/exe) with the parent's own
-// command line plus the hidden `--worker-run <controller>/<tuner>/<seed>`; it executes
-// that one run (execute_run) and exits. Processes rather than threads because NLopt's
+// at a time. Each worker is this binary re-executed (/proc/self/exe) as
+// `auvtune compare --worker-run <controller>/<tuner>/<seed>` with its job (worker_job: the
+// parent's resolved settings) on stdin; it executes that one run (execute_run) and exits. Processes rather than threads because NLopt's
 // random generator is process-global (tuners/nlopt_tuner.hpp serialises NLopt runs of one
 // process behind a mutex), and because a run that crashes (abort, segfault) then takes
 // only its own process down: the parent records it as failed (failed.json with the signal)
@@ -18,6 +18,8 @@
 // Every run uses one thread (threads = 1): its result does not depend on the schedule.
 #pragma once
 
+#include <istream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,13 @@ namespace auvtune {
 
 // Parses "smc/pso/3"; throws std::invalid_argument.
 RunSpec parse_run_id(const std::string& id);
+
+// What a worker process reads on its stdin: the run, its expected fingerprint and the
+// resolved settings (the scenario as scenario_assignments, so a worker never re-reads the
+// scenario file, and an edit of that file during a compare changes nothing).
+nlohmann::json worker_job(const CompareConfig& config, const RunSpec& run);
+// Executes the job read from `in`; returns true if the run succeeded.
+bool run_worker_job(std::istream& in);
 
 // Runs `pending` in worker processes; returns how many succeeded. Throws
 // std::runtime_error("interrupted") after SIGINT/SIGTERM (children are stopped first).
@@ -45,6 +54,8 @@ class MpiSession {
   int rank() const { return rank_; }
   int size() const { return size_; }
   void barrier() const;
+  // Rank 0's `text` on every rank.
+  std::string broadcast(const std::string& text) const;
 
  private:
   int rank_ = 0, size_ = 1;

@@ -18,6 +18,7 @@
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
 #include "experiments/progress_line.hpp"
+#include "experiments/run_store.hpp"
 #include "support/csv.hpp"
 #include "experiments/tuning_run.hpp"
 #include "objectives/auv_objective.hpp"
@@ -116,41 +117,6 @@ void parallel_for(int n, int threads, const std::function<void(int)>& job) {
   }
   for (const auto& e : errors)
     if (!e.empty()) throw std::runtime_error(e);
-}
-
-json vec3(const Vec3<double>& v) { return json::array({v[0], v[1], v[2]}); }
-
-json scenario_to_json(const Scenario& s) {
-  json j;
-  j["name"] = s.name;
-  j["pose0"] = vec3(s.pose0);
-  j["nu0"] = vec3(s.nu0);
-  j["reference"] = {{"x_speed_mps", s.reference.x_speed_mps}, {"y_amplitude_m", s.reference.y_amplitude_m},
-                    {"y_omega_radps", s.reference.y_omega_radps}, {"psi_rad", s.reference.psi_rad}};
-  j["step_s"] = s.step_s;
-  j["horizon_s"] = s.horizon_s;
-  j["mode"] = s.mode == ControllerMode::kSampled ? "sampled" : "continuous";
-  j["surface"] = s.surface == SurfaceKind::kIntegral ? "integral" : "proportional";
-  j["boundary_layer"] = s.boundary_layer;
-  const auto plant = [](const AuvParameters& p) {
-    return json{{"m", p.m_kg}, {"Iz", p.iz_kgm2}, {"X_udot", p.x_udot_kg}, {"Y_vdot", p.y_vdot_kg},
-                {"N_rdot", p.n_rdot_kgm2}, {"X_u", p.x_u}, {"Y_v", p.y_v}, {"N_r", p.n_r},
-                {"X_uu", p.x_uu}, {"Y_vv", p.y_vv}, {"N_rr", p.n_rr}};
-  };
-  j["plant"] = plant(s.plant);
-  j["controller_model"] = plant(s.controller_model);
-  j["plant_mass_scale"] = s.plant_mass_scale;
-  j["plant_damping_scale"] = s.plant_damping_scale;
-  j["disturbance"] = {{"level", s.disturbance.level}, {"seed", s.disturbance.seed},
-                      {"current_speed_mps", s.disturbance.current_speed_mps},
-                      {"current_direction_rad", s.disturbance.current_direction_rad},
-                      {"tau_max", vec3(s.disturbance.tau_max)}};
-  j["fuzzy"] = {{"s_range", vec3(s.fuzzy.s_range)}, {"sdot_range", vec3(s.fuzzy.sdot_range)},
-                {"lambda_universe", {s.fuzzy.lambda_lo, s.fuzzy.lambda_hi}},
-                {"k_universe", {s.fuzzy.k_lo, s.fuzzy.k_hi}},
-                {"centroid", s.fuzzy.centroid == CentroidKind::kExact ? "exact" : "sampled"},
-                {"centroid_samples", s.fuzzy.centroid_samples}};
-  return j;
 }
 
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "support/atomic_file.hpp"
+#include "experiments/run_store.hpp"
 #include "objectives/auv_objective.hpp"
 #include "tuners/evaluation_budget.hpp"
 #include "tuners/trace.hpp"
@@ -119,6 +120,8 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
                       {"max", s.validated.max}, {"values", s.validated.values}};
   }
   j["brief_report"] = s.BriefReport();
+  j["run_key"] = run_key(r);  // what decided this result (experiments/run_store.hpp)
+  j["fingerprint"] = fingerprint(j["run_key"]);
   return j;
 }
 

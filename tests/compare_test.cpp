@@ -236,6 +236,72 @@ TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedAndTheOthersFinish) {
   EXPECT_EQ(files_under(dir, "tables"), before);
 }
 
+// A small tournament for the tests below: 1 controller x 2 stochastic tuners.
+std::string small_compare(int seeds, const std::string& extra, const fs::path& out) {
+  return "compare --controllers smc --tuners pso,random_search --seeds " + std::to_string(seeds) +
+         " --budget 30 --threads 2 --quiet --no-plots --set horizon=1 " + extra + " --out " + out.string();
+}
+
+TEST(CompareResume, AnotherScenarioIsRefusedNamingTheField) {
+  const fs::path dir = fresh_dir("resume_mismatch");
+  ASSERT_EQ(run(small_compare(2, "", dir)).exit_code, 0);
+  const auto before = files_under(dir, "runs");
+  ASSERT_EQ(count_files_named(dir / "runs", "summary.json"), 4);
+  // More seeds and another disturbance level: the runs on disk belong to another scenario.
+  CliRun r = run(small_compare(3, "--set disturbance.level=50 --resume", dir));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("scenario.disturbance.level: 0.0 on disk, 50.0 now"), std::string::npos) << r.output;
+  // Without the tournament file the first run's own key says the same.
+  fs::remove(dir / "compare.json");
+  r = run(small_compare(3, "--set disturbance.level=50 --resume", dir));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("run smc/pso/1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("scenario.disturbance.level"), std::string::npos) << r.output;
+  // Another budget, another initial state, another scenario name: each named.
+  for (const auto& [extra, field] : std::vector<std::pair<std::string, std::string>>{
+           {"--budget 31", "budget"}, {"--set initial.x=1.5", "scenario.pose0[0]"}, {"--set name=other", "scenario.name"}}) {
+    r = run(small_compare(2, extra + " --resume", dir));
+    EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.output;
+    EXPECT_NE(r.output.find(field), std::string::npos) << extra << "\n" << r.output;
+  }
+  EXPECT_EQ(files_under(dir, "runs"), before) << "a refused --resume changes no run";
+  // The same settings with one more seed: the tournament grows by the new seed only.
+  r = run(small_compare(3, "--resume", dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 6);
+  for (const auto& [name, contents] : before) EXPECT_EQ(slurp(dir / name), contents) << name << " was rewritten";
+}
+
+TEST(CompareResume, EditingTheScenarioFileDuringACompareChangesNoRun) {
+  const fs::path dir = fresh_dir("edited_scenario");
+  fs::create_directories(dir.parent_path());
+  const fs::path scenario = dir.parent_path() / "edited.toml";
+  { std::ofstream(scenario) << "[simulation]\nhorizon = 1.0\n"; }
+  const std::string cmd = std::string(AUVTUNE_BINARY) +
+                          " compare --controllers smc,sta --tuners pso,random_search --seeds 3 --budget 30 --threads 1 "
+                          "--quiet --no-plots --scenario " + scenario.string() + " --out " + dir.string();
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  // As soon as the first run is on disk, the file says something else.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_files_named(dir / "runs", "summary.json") == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  { std::ofstream(scenario) << "[simulation]\nhorizon = 1.0\n[disturbance]\nlevel = 50.0\n"; }
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  int runs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "runs")) {
+    if (e.path().filename() != "summary.json") continue;
+    const auto j = nlohmann::json::parse(slurp(e.path()));
+    EXPECT_EQ(j["run_key"]["scenario"]["disturbance"]["level"].get<double>(), 0.0) << e.path();
+    ++runs;
+  }
+  EXPECT_EQ(runs, 12);
+}
+
 TEST_F(Compare, TwoMpiRanksGiveTheSameTables) {
 #ifndef AUVTUNE_HAVE_MPI
   GTEST_SKIP() << "built without MPI";
