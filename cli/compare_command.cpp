@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/cli.hpp"
+#include "support/output_dir.hpp"
 #include "experiments/compare_plan.hpp"
 #include "reports/compare_report.hpp"
 #include "experiments/compare_runner.hpp"
@@ -33,6 +34,9 @@ const std::vector<std::string> kDefaultTuners = {
 const std::vector<std::string> kQuickTuners = {"pso", "random_search", "nlopt:GN_CRS2_LM", "nlopt:GN_DIRECT_L",
                                                "nlopt:LN_BOBYQA", "ceres:trust_region_numeric"};
 
+// What compare writes into its directory (removed by --force; nothing else is touched).
+const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh", "plots", "compare.md", "compare.json"};
+
 struct CompareOptions {
   std::string controllers = "all";
   std::string tuners;  // empty: the default list (or the quick list)
@@ -40,8 +44,8 @@ struct CompareOptions {
   int budget = -1;     // -1: 5000 (quick: 300)
   int threads = 0;     // 0: hardware concurrency
   double horizon_s = 0;  // 0: the scenario's (quick: 5 s)
-  std::string out_dir = "compare";
-  bool quick = false, resume = false, quiet = false, report_only = false, no_plots = false;
+  std::string out_dir;  // empty: a new runs/compare-<time>
+  bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
   std::string worker_run, fail_run, crash_run;
   ScenarioOptions scenario;
 };
@@ -108,6 +112,21 @@ void run_compare(const CompareOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started = utc_now();
 
+  // Where to write: a new runs/compare-<time>, or --out under the rule of
+  // support/output_dir.hpp (a non-empty one needs --resume or --force).
+  if (o.out_dir.empty()) {
+    if (o.resume || o.report_only)
+      throw std::invalid_argument(std::string(o.resume ? "--resume" : "--report-only") +
+                                  " needs --out DIR, the directory of the tournament");
+    if (o.force) throw std::invalid_argument("--force needs --out DIR, the directory to replace");
+    std::string dir;
+    if (mpi.rank() == 0) dir = claim_default_output_dir("compare").string();
+    config.out_dir = mpi.broadcast(dir);
+  } else {
+    check_output_dir(config.out_dir, o.resume || o.report_only, o.force);
+    if (o.force && mpi.rank() == 0) remove_owned_entries(config.out_dir, kCompareOutputs);
+    mpi.barrier();
+  }
   if (o.resume || o.report_only) check_tournament(config);
   const std::vector<RunSpec> plan = plan_runs(config);
   std::vector<RunSpec> pending;
@@ -116,10 +135,6 @@ void run_compare(const CompareOptions& o) {
     if (run_state(config, r) == RunState::kPending) pending.push_back(r);
     else ++on_disk;
   }
-  if (on_disk > 0 && !o.resume && !o.report_only)
-    throw std::invalid_argument("--out " + config.out_dir.string() + " already holds " + std::to_string(on_disk) +
-                                " finished runs of this tournament: add --resume to continue it (finished runs are "
-                                "skipped), or use another --out");
   if (mpi.rank() == 0 && !o.report_only) write_tournament(config);
   std::string execution;
   int executed = 0;
@@ -146,9 +161,8 @@ void run_compare(const CompareOptions& o) {
   setup.plots = !o.no_plots;
   setup.quiet = o.quiet;
   const int loaded = build_report(config, setup);
-  if (!o.quiet)
-    std::cerr << "compare: " << loaded << "/" << plan.size() << " runs in the report; wrote "
-              << (config.out_dir / "compare.md").string() << "\n";
+  std::cout << "compare: " << loaded << "/" << plan.size() << " runs in the report; wrote "
+            << (config.out_dir / "compare.md").string() << std::endl;
 }
 
 }  // namespace
@@ -166,9 +180,12 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--threads", opt->threads,
                   "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
   cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5)");
-  cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
+  cmd->add_option("--out", opt->out_dir,
+                  "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");
   cmd->add_flag("--quick", opt->quick, "small tournament: 3 seeds, budget 300, horizon 5 s, 6 tuners");
-  cmd->add_flag("--resume", opt->resume, "continue the tournament in --out: skip runs already on disk");
+  cmd->add_flag("--resume", opt->resume,
+                "continue the tournament in --out: skip its finished runs (a run made with other settings: exit 2)");
+  cmd->add_flag("--force", opt->force, "start the tournament in --out again: remove what compare wrote there first");
   cmd->add_flag("--report-only", opt->report_only, "run nothing; rebuild tables, plots and compare.md from disk");
   cmd->add_flag("--no-plots", opt->no_plots, "skip the PNGs");
   cmd->add_flag("--quiet", opt->quiet, "no progress lines");

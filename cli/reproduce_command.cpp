@@ -16,11 +16,14 @@ void add_reproduce_command(CLI::App& app) {
       "reproduce",
       "the paper's experiment end to end: Table 3 sets, PSO re-tunings, Table 4, figures, report (DIR/reproduction.md)");
   cmd->add_flag("--quick", opt->quick, "PSO budget 500 (10 iterations of 50) instead of 5000; the report says so");
-  cmd->add_option("--out", *out, "output directory")->capture_default_str();
+  cmd->add_option("--out", *out,
+                  "output directory (default: a new runs/reproduce-<UTC time>); a non-empty one needs --resume or --force");
   cmd->add_option("--threads", opt->threads, "threads (results do not depend on it)")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "PSO seed")->capture_default_str();
   cmd->add_flag("--quiet", opt->quiet, "no progress output");
-  cmd->add_flag("--fresh", opt->fresh, "rerun PSO tunings even if DIR holds finished runs with the same settings");
+  cmd->add_flag("--resume", opt->resume,
+                "continue in --out: reuse its finished PSO runs (one made with other settings: exit 2)");
+  cmd->add_flag("--force", opt->force, "replace what an earlier reproduction wrote into --out");
   cmd->add_flag("--report-only", opt->report_only, "only rebuild the figures and reproduction.md from DIR");
   // For tests and quick looks (shown in --help, but not part of the paper's setup).
   cmd->add_option("--budget", opt->budget, "PSO evaluations per tuning (default 5000, --quick 500)");
@@ -35,8 +38,10 @@ void add_reproduce_command(CLI::App& app) {
     o.overrides = scenario->overrides;
     std::string line = "auvtune reproduce";
     if (o.quick) line += " --quick";
-    line += " --out " + o.out_dir.string() + " --threads " + std::to_string(o.threads) + " --seed " +
-            std::to_string(o.seed);
+    if (!o.out_dir.empty()) line += " --out " + o.out_dir.string();
+    if (o.resume) line += " --resume";
+    if (o.force) line += " --force";
+    line += " --threads " + std::to_string(o.threads) + " --seed " + std::to_string(o.seed);
     if (cmd->count("--budget")) line += " --budget " + std::to_string(o.budget);
     if (cmd->count("--horizon")) line += " --horizon " + num(o.horizon_s);
     if (cmd->count("--seeds")) line += " --seeds " + std::to_string(o.robustness_seeds);

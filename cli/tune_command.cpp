@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "cli/cli.hpp"
+#include "support/atomic_file.hpp"
 #include "support/format.hpp"
+#include "support/output_dir.hpp"
 #include "experiments/progress_line.hpp"
 #include "experiments/tuning_run.hpp"
 #include "closed_loop/scenario_file.hpp"
@@ -22,11 +24,28 @@ struct TuneOptions {
   bool json = false;
   bool quiet = false;
   bool list = false;
+  bool force = false;
   double gradient_boundary_layer = 0.0;
   std::vector<std::string> bounds;
   std::vector<std::string> tuner_options;
   ScenarioOptions scenario;
 };
+
+// --out of tune: a missing or empty directory, or (with --force) one that holds only the
+// files a run writes. Anything else is refused before the run (exit 2).
+void check_run_output(const std::filesystem::path& dir, bool force) {
+  check_output_dir(dir, false, force);
+  if (!force) return;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == "summary.json" || name == "trace.csv" || name == "best_so_far.csv" || name == "failed.json" ||
+        is_bookkeeping_entry(name))
+      continue;
+    throw std::invalid_argument("--force: --out '" + dir.string() + "' holds '" + name +
+                                "', which is not part of a tuning run; refusing to replace that directory");
+  }
+}
 
 }  // namespace
 
@@ -38,7 +57,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--budget", opt->budget, "objective evaluations (rollouts)")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "threads for population evaluation")->capture_default_str();
-  cmd->add_option("--out", opt->out_dir, "write summary.json and trace.csv into this directory");
+  cmd->add_option("--out", opt->out_dir,
+                  "write summary.json and trace.csv into this directory (an existing run there needs --force)");
+  cmd->add_flag("--force", opt->force, "replace the run already in --out");
   cmd->add_option("--opt", opt->tuner_options,
                   "a setting of the tuner: key=value (repeatable; an unknown key is an error naming the known ones)");
   cmd->add_option("--bound", opt->bounds, "override a parameter's bounds: name=lo:hi (repeatable)");
@@ -66,9 +87,14 @@ void add_tune_command(CLI::App& app) {
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
     if (r.budget <= 0) throw std::invalid_argument("--budget must be > 0, got " + std::to_string(r.budget));
     if (r.threads < 1) throw std::invalid_argument("--threads must be >= 1, got " + std::to_string(r.threads));
+    if (!opt->out_dir.empty()) check_run_output(opt->out_dir, opt->force);
     const ProgressLine progress(family_name(r.family) + " " + r.tuner, opt->quiet);
     const tuners::Summary s = run_tuning(r, progress.callback());
-    if (!opt->out_dir.empty()) write_tuning_outputs(opt->out_dir, s, r);
+    if (!opt->out_dir.empty()) {  // the whole directory at once: the new run, or the old one
+      StagedDirectory staged(opt->out_dir);
+      write_tuning_outputs(staged.path(), s, r);
+      staged.commit();
+    }
     if (opt->json)
       std::cout << summary_to_json(s, r).dump(2) << std::endl;
     else if (!opt->quiet)

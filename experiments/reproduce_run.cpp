@@ -10,11 +10,13 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 
 #include "support/atomic_file.hpp"
+#include "support/output_dir.hpp"
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
 #include "experiments/progress_line.hpp"
@@ -40,7 +42,10 @@ void ReproduceOptions::validate() const {
   if (trace_every < 1) throw std::invalid_argument("--trace-every must be >= 1, got " + std::to_string(trace_every));
   if (horizon_s != -1.0 && !(horizon_s > 0.0 && std::isfinite(horizon_s)))
     throw std::invalid_argument("--horizon must be a positive number of seconds, got " + num(horizon_s));
-  if (out_dir.empty()) throw std::invalid_argument("--out must name a directory");
+  if (resume && force) throw std::invalid_argument("--resume and --force exclude each other");
+  if (out_dir.empty() && (resume || force || report_only))
+    throw std::invalid_argument(std::string(resume ? "--resume" : (force ? "--force" : "--report-only")) +
+                                " needs --out DIR");
 }
 
 std::vector<std::string> ReproduceOptions::effective_overrides() const {
@@ -77,6 +82,12 @@ const double kPaperImprovement[3][5][3] = {
     {{31.3, 36.5, 23.5}, {59.0, 52.0, -12.4}, {26.0, 43.0, 27.4}, {51.4, 66.5, 47.1}, {13.6, 24.2, 14.1}},
 };
 const char* kBaselineColumns[3] = {"SMC", "SMC-PSO", "STA-PSO"};
+
+// Everything reproduce writes into its directory (removed by --force; nothing else is).
+const std::vector<std::string> kReproduceOutputs = {
+    "run.json", "reproduction.md", "table4.csv", "sets.csv", "improvements.csv", "horizon_20s.csv",
+    "step_refinement.csv", "integral_surface.csv", "bounds_check.csv", "robustness_runs.csv",
+    "robustness_summary.csv", "fig05_pso_convergence.csv", "tuning", "params", "traces", "robust_paths", "figures"};
 
 const double kStepStudy_s[4] = {1e-3, 5e-4, 1e-4, 1e-5};  // SPEC §7, observed property
 
@@ -179,26 +190,7 @@ struct SetRun {
 
 std::string tuning_dir_name(ControllerFamily f) { return family_name(f) + "-pso"; }
 
-// One PSO tuning, or the finished one found in DIR with the same settings (resume).
-json tune_or_reuse(const ReproduceOptions& o, const Scenario& scenario, ControllerFamily family, const Log& log,
-                   bool* reused) {
-  const fs::path dir = o.out_dir / "tuning" / tuning_dir_name(family);
-  const json key = {{"format", 1},         {"controller", family_name(family)}, {"tuner", "pso"},
-                    {"budget", o.effective_budget()}, {"seed", o.seed},        {"scenario", scenario_to_json(scenario)}};
-  const fs::path summary_path = dir / "summary.json";
-  if (!o.fresh && fs::exists(summary_path) && fs::exists(dir / "trace.csv")) {
-    try {
-      json j = json::parse(read_file(summary_path));
-      if (j.contains("reproduce_key") && j["reproduce_key"] == key) {
-        *reused = true;
-        log.stage("reusing the finished " + family_label(family) + " run in " + dir.string());
-        return j;
-      }
-    } catch (const std::exception&) {
-      // unreadable: run again
-    }
-  }
-  *reused = false;
+TuningRequest tuning_request(const ReproduceOptions& o, const Scenario& scenario, ControllerFamily family) {
   TuningRequest r;
   r.family = family;
   r.scenario = scenario;
@@ -207,15 +199,42 @@ json tune_or_reuse(const ReproduceOptions& o, const Scenario& scenario, Controll
   r.seed = o.seed;
   r.threads = o.threads;
   r.validate = true;
-  const ProgressLine progress(family_label(family) + " (pso " + std::to_string(r.budget) + " evals)", o.quiet);
+  return r;
+}
+
+// With --resume, the finished tuning of DIR/tuning/<controller>-pso made with the same run
+// key (experiments/run_store.hpp); std::nullopt if there is none or it is unreadable (said
+// on stderr: it is run again). One made with other settings is refused (exit 2).
+std::optional<json> reusable_tuning(const ReproduceOptions& o, const TuningRequest& r) {
+  const fs::path dir = o.out_dir / "tuning" / tuning_dir_name(r.family);
+  const fs::path summary_path = dir / "summary.json";
+  if (!o.resume || !fs::exists(summary_path)) return std::nullopt;
+  json j;
+  try {
+    j = json::parse(read_file(summary_path));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "reproduce: %s is unreadable (%s); that tuning is run again\n", summary_path.string().c_str(),
+                 e.what());
+    return std::nullopt;
+  }
+  if (!fs::exists(dir / "trace.csv")) return std::nullopt;
+  const json wanted = run_key(r);
+  if (j.value("fingerprint", std::string()) == fingerprint(wanted) && j.contains("run_key") && j["run_key"] == wanted)
+    return j;
+  const std::string diff = j.contains("run_key") ? first_difference(j["run_key"], wanted)
+                                                 : "run_key: (absent) on disk (made by an older auvtune)";
+  throw std::invalid_argument("--resume: the tuning in " + dir.string() + " was made with other settings: " + diff +
+                              " (use another --out, or --force to replace it)");
+}
+
+// One PSO tuning, written as a whole directory (summary.json + trace.csv).
+json tune(const ReproduceOptions& o, const TuningRequest& r) {
+  const ProgressLine progress(family_label(r.family) + " (pso " + std::to_string(r.budget) + " evals)", o.quiet);
   const tuners::Summary s = run_tuning(r, progress.callback());
-  json j = summary_to_json(s, r);
-  j["reproduce_key"] = key;
-  std::ostringstream trace;
-  tuners::write_trace_csv(trace, s.trace);
-  write_file_atomically(dir / "trace.csv", trace.str());
-  write_file_atomically(summary_path, j.dump(2) + "\n");  // last: its presence marks the run finished
-  return j;
+  StagedDirectory staged(o.out_dir / "tuning" / tuning_dir_name(r.family));
+  write_tuning_outputs(staged.path(), s, r);
+  staged.commit();
+  return summary_to_json(s, r);
 }
 
 void write_params(const fs::path& path, const ReproductionSet& set, const Scenario& scenario,
@@ -311,12 +330,21 @@ void run_study(const ReproduceOptions& o, json* run_info) {
   // 1-2. Parameter sets: Table 3 as printed, and our three PSO tunings.
   json tunings = json::object();
   json reused = json::array();
-  for (ControllerFamily f : {parse_family("smc"), parse_family("sta"), parse_family("fsmc")}) {
+  const std::vector<ControllerFamily> tuned = {parse_family("smc"), parse_family("sta"), parse_family("fsmc")};
+  std::vector<std::optional<json>> reusable;  // decided before any tuning runs
+  for (ControllerFamily f : tuned) reusable.push_back(reusable_tuning(o, tuning_request(o, scenario, f)));
+  for (std::size_t i = 0; i < tuned.size(); ++i) {
+    const ControllerFamily f = tuned[i];
     Stopwatch sw;
-    log.stage("PSO tuning of " + family_label(f) + " (" + std::to_string(o.effective_budget()) + " evaluations)");
-    bool was_reused = false;
-    tunings[family_name(f)] = tune_or_reuse(o, scenario, f, log, &was_reused);
-    if (was_reused) reused.push_back(family_name(f));
+    if (reusable[i]) {
+      log.stage("reusing the finished " + family_label(f) + " run in " +
+                (o.out_dir / "tuning" / tuning_dir_name(f)).string());
+      tunings[family_name(f)] = *reusable[i];
+      reused.push_back(family_name(f));
+    } else {
+      log.stage("PSO tuning of " + family_label(f) + " (" + std::to_string(o.effective_budget()) + " evaluations)");
+      tunings[family_name(f)] = tune(o, tuning_request(o, scenario, f));
+    }
     stages["tuning_" + family_name(f)] = sw.seconds();
   }
 
@@ -637,17 +665,24 @@ void run_study(const ReproduceOptions& o, json* run_info) {
 
 }  // namespace
 
-int run_reproduction(const ReproduceOptions& o) {
-  o.validate();
-  if (o.report_only) {
-    if (!fs::exists(o.out_dir / "run.json"))
-      throw std::invalid_argument("--report-only: '" + (o.out_dir / "run.json").string() +
+int run_reproduction(const ReproduceOptions& options) {
+  options.validate();
+  if (options.report_only) {
+    if (!fs::exists(options.out_dir / "run.json"))
+      throw std::invalid_argument("--report-only: '" + (options.out_dir / "run.json").string() +
                                   "' not found (run the reproduction first)");
-    if (o.build_report) o.build_report(o.out_dir, true);
+    if (options.build_report) options.build_report(options.out_dir, true);
     return 0;
   }
   // Bad input is reported before any work or any file.
-  validate_scenario(load_scenario(o.scenario_file, o.effective_overrides()));
+  validate_scenario(load_scenario(options.scenario_file, options.effective_overrides()));
+  ReproduceOptions o = options;
+  if (o.out_dir.empty()) {
+    o.out_dir = claim_default_output_dir("reproduce");
+  } else {
+    check_output_dir(o.out_dir, o.resume, o.force);
+    if (o.force) remove_owned_entries(o.out_dir, kReproduceOutputs);
+  }
   check_writable(o.out_dir);
   Stopwatch total;
   json run_info;
@@ -663,9 +698,8 @@ int run_reproduction(const ReproduceOptions& o) {
   run_info["load_average_end"] = load_average_1min();
   write_file_atomically(o.out_dir / "run.json", run_info.dump(2) + "\n");
   if (o.build_report) o.build_report(o.out_dir, false);  // the report states the final wall time
-  if (!o.quiet)
-    std::printf("reproduction written to %s (%.1f s)\n", (o.out_dir / "reproduction.md").string().c_str(),
-                run_info["total_wall_time_s"].get<double>());
+  std::printf("reproduction written to %s (%.1f s)\n", (o.out_dir / "reproduction.md").string().c_str(),
+              run_info["total_wall_time_s"].get<double>());
   return 0;
 }
 

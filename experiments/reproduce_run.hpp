@@ -22,7 +22,7 @@ struct ReproduceOptions {
   // Builds the report from the files in `dir` (reports/report_reproduction.hpp; the CLI
   // passes build_reproduction_report). Experiments write data; reports are a layer above.
   std::function<void(const std::filesystem::path& dir, bool render_plots)> build_report;
-  std::filesystem::path out_dir = "results/reproduction";
+  std::filesystem::path out_dir;  // empty: a new runs/reproduce-<UTC time>
   bool quick = false;          // smaller PSO budget (and says so in the report)
   int budget = -1;             // PSO evaluations per tuning; -1: 5000 (quick: 500)
   int threads = 2;             // population / study evaluation threads (results do not depend on it)
@@ -32,7 +32,8 @@ struct ReproduceOptions {
   double horizon_s = -1.0;     // > 0: override the scenario horizon (tests, quick looks); -1: keep
   std::string scenario_file;   // as `simulate --scenario`
   std::vector<std::string> overrides;  // as `simulate --set`
-  bool fresh = false;          // do not reuse finished PSO runs found in DIR
+  bool resume = false;         // reuse the finished PSO runs in out_dir made with the same run key
+  bool force = false;          // replace what an earlier reproduction wrote into out_dir
   bool quiet = false;          // no progress output on the terminal
   bool report_only = false;    // only rebuild figures + reproduction.md from DIR
   std::string command_line;    // recorded in run.json and the report

@@ -1014,8 +1014,8 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   md << "## 9. Files\n\n";
   md << "- `run.json` — settings, scenario, stage times, machine\n";
   md << "- `params/*.json` — every parameter set (simulate --params)\n";
-  md << "- `tuning/{smc,sta,fsmc}-pso/summary.json`, `trace.csv` — the PSO runs (resume: a rerun reuses a run whose "
-        "summary.json has the same settings; `--fresh` ignores them)\n";
+  md << "- `tuning/{smc,sta,fsmc}-pso/summary.json`, `trace.csv` — the PSO runs (`--resume` reuses a run whose "
+        "summary.json has the same run key; `--force` replaces them)\n";
   md << "- `table4.csv`, `sets.csv`, `improvements.csv`, `horizon_20s.csv`, `step_refinement.csv`, "
         "`integral_surface.csv`, `bounds_check.csv`, `robustness_runs.csv`, `robustness_summary.csv`, "
         "`fig05_pso_convergence.csv`\n";

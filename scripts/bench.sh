@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Runs the Google Benchmark binaries (issue 5) and writes results/bench/<name>.json
-# (every repetition; the console shows the aggregates) plus results/bench/summary.md, the
-# table of ratios computed by scripts/bench_summary.py.
+# Runs the Google Benchmark binaries and writes DIR/<name>.json (every repetition; the
+# console shows the aggregates) plus DIR/summary.md, the table of ratios computed by
+# scripts/bench_summary.py. DIR is a new runs/bench-<UTC time> unless --out is given; a
+# non-empty --out needs --force. The committed baseline results/bench (which
+# scripts/bench_compare.sh compares against) is refreshed only by
+# scripts/refresh_reference.sh bench.
 #
-#   scripts/bench.sh [--repetitions N (default 5)] [--filter REGEX] [--out DIR] [--no-build]
+#   scripts/bench.sh [--repetitions N (default 5)] [--filter REGEX] [--out DIR [--force]] [--no-build]
 #
 # Builds the benchmark targets first (Release tree in build/, as scripts/setup.sh makes).
 # On a shared machine the figures move with the load: compare runs with
@@ -12,17 +15,29 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repetitions=5
 filter=""
-out=results/bench
+out=""
+force=0
 build=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --repetitions) repetitions="$2"; shift 2 ;;
     --filter) filter="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
+    --force) force=1; shift ;;
     --no-build) build=0; shift ;;
     *) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
+if [ -z "$out" ]; then
+  out="runs/bench-$(date -u +%Y%m%d-%H%M%S)"
+  n=2; base="$out"
+  while [ -e "$out" ]; do out="$base-$n"; n=$((n + 1)); done
+elif [ -e "$out" ] && [ ! -d "$out" ]; then
+  echo "bench.sh: --out $out is not a directory" >&2; exit 2
+elif [ -d "$out" ] && [ -n "$(ls -A "$out")" ] && [ "$force" != 1 ]; then
+  echo "bench.sh: --out $out is not empty: add --force to replace its benchmark files (or give another --out)" >&2
+  exit 2
+fi
 benchmarks=(rollout_benchmark controller_step_benchmark fuzzy_inference_benchmark)
 if [ "$build" = 1 ]; then
   [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -37,3 +52,4 @@ for b in "${benchmarks[@]}"; do
   "build/$b" "${args[@]}"
 done
 python3 scripts/bench_summary.py "$out" --out "$out/summary.md"
+echo "bench.sh: wrote $out/summary.md"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli_runner.hpp"
+#include "support/atomic_file.hpp"
 
 #include <array>
 #include <cstdio>
@@ -115,6 +116,16 @@ TEST(Simulate, RejectsMalformedAndUnknownKeysInScenarioFiles) {
   r = run(kSmc + "--scenario " + wrong_type.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("simulation.step"), std::string::npos) << r.output;
+}
+
+TEST(Scripts, BenchRefusesANonEmptyOutWithoutForce) {
+  const auto dir = temp_file("x", "").parent_path() / "bench";
+  auvtune::write_file_atomically(dir / "summary.md", "committed\n");
+  const CliRun r = auvtune::testing::run_shell("bash " + std::string(AUVTUNE_TEST_SOURCE_DIR) +
+                                               "/scripts/bench.sh --no-build --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(auvtune::read_file(dir / "summary.md"), "committed\n");
 }
 
 TEST(Simulate, FailedRunLeavesNoTraceFile) {

@@ -272,6 +272,36 @@ TEST(CompareResume, AnotherScenarioIsRefusedNamingTheField) {
   for (const auto& [name, contents] : before) EXPECT_EQ(slurp(dir / name), contents) << name << " was rewritten";
 }
 
+TEST(CompareOutput, ANewRunsFolderByDefaultAndForceStartsAgain) {
+  const fs::path root = fresh_dir("default_out");
+  fs::create_directories(root);
+  const CliRun r = run_shell("cd " + root.string() + " && " + AUVTUNE_BINARY + " compare --controllers smc "
+                             "--tuners random_search --seeds 1 --budget 20 --threads 1 --quiet --no-plots --set horizon=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<fs::path> made;
+  for (const auto& e : fs::directory_iterator(root / "runs")) made.push_back(e.path());
+  ASSERT_EQ(made.size(), 1u);
+  const fs::path dir = made[0];
+  EXPECT_EQ(dir.filename().string().rfind("compare-", 0), 0u) << dir;
+  EXPECT_NE(r.output.find("runs/" + dir.filename().string() + "/compare.md"), std::string::npos) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 1);
+  // --resume and --report-only need to be told which tournament.
+  for (const std::string flag : {"--resume", "--report-only"}) {
+    const CliRun n = run("compare --controllers smc --tuners random_search --quiet " + flag);
+    EXPECT_EQ(n.exit_code, 2) << n.output;
+    EXPECT_NE(n.output.find("needs --out"), std::string::npos) << n.output;
+  }
+  // --force: compare's own outputs are replaced, other files stay.
+  { std::ofstream(dir / "notes.txt") << "mine"; }
+  const CliRun f = run(small_compare(1, "--force", dir));
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 2);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "runs/smc/random_search/seed-1/summary.json"))["budget"].get<int>(), 30);
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+  EXPECT_EQ(run(small_compare(1, "--force --resume", dir)).exit_code, 2);
+  fs::remove_all(root);
+}
+
 TEST(CompareResume, EditingTheScenarioFileDuringACompareChangesNoRun) {
   const fs::path dir = fresh_dir("edited_scenario");
   fs::create_directories(dir.parent_path());

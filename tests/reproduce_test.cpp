@@ -156,7 +156,18 @@ TEST(Reproduce, RerunReusesFinishedPsoRunsAndReproducesTheTables) {
   fs::remove_all(copy);
   fs::create_directories(copy);
   fs::copy(d / "tuning", copy / "tuning", fs::copy_options::recursive);
-  const CliRun r = run("reproduce" + kTinyArgs + " --out " + copy.string());
+  // A non-empty --out needs --resume (or --force): without it nothing is written.
+  const CliRun refused = run("reproduce" + kTinyArgs + " --out " + copy.string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--resume"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(copy / "run.json"));
+  // Finished tunings made with other settings are refused by name, before any work.
+  const CliRun other = run("reproduce --quick --budget 101 --horizon 3 --seeds 2 --threads 2 --quiet --resume --out " +
+                           copy.string());
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("budget: 100 on disk, 101 now"), std::string::npos) << other.output;
+  EXPECT_FALSE(fs::exists(copy / "run.json"));
+  const CliRun r = run("reproduce" + kTinyArgs + " --resume --out " + copy.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto info = nlohmann::json::parse(auvtune::read_file(copy / "run.json"));
   EXPECT_EQ(info["reused_tunings"].size(), 3u) << info.dump();
@@ -168,6 +179,33 @@ TEST(Reproduce, RerunReusesFinishedPsoRunsAndReproducesTheTables) {
   const CliRun again = run("reproduce --report-only --quiet --out " + copy.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(auvtune::read_file(copy / "reproduction.md"), report);
+}
+
+TEST(Reproduce, WritesIntoANewRunsFolderByDefaultAndLeavesResultsAlone) {
+  // As from the repository root: results/reproduction holds a committed run.
+  const fs::path root = base_dir() / "root";
+  fs::remove_all(root);
+  fs::create_directories(root / "results" / "reproduction");
+  auvtune::write_file_atomically(root / "results" / "reproduction" / "reproduction.md", "committed\n");
+  const CliRun r = auvtune::testing::run_in(root, "reproduce --quick --budget 50 --horizon 1 --seeds 1 --threads 2 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(auvtune::read_file(root / "results" / "reproduction" / "reproduction.md"), "committed\n");
+  std::vector<fs::path> made;
+  for (const auto& e : fs::directory_iterator(root / "runs")) made.push_back(e.path());
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].filename().string().rfind("reproduce-", 0), 0u) << made[0];
+  EXPECT_TRUE(fs::exists(made[0] / "reproduction.md"));
+  EXPECT_NE(r.output.find("runs/" + made[0].filename().string() + "/reproduction.md"), std::string::npos) << r.output;
+  // --force replaces an earlier reproduction (its stale files go), other files stay.
+  auvtune::write_file_atomically(made[0] / "tuning" / "stale.txt", "x");
+  auvtune::write_file_atomically(made[0] / "notes.txt", "mine");
+  const CliRun f = run("reproduce --quick --budget 50 --horizon 1 --seeds 1 --threads 2 --quiet --force --out " +
+                       made[0].string());
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_FALSE(fs::exists(made[0] / "tuning" / "stale.txt"));
+  EXPECT_EQ(auvtune::read_file(made[0] / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(made[0] / "tuning" / "smc-pso" / "summary.json"));
+  fs::remove_all(root);
 }
 
 TEST(Reproduce, BadInputExitsWith2AndNamesTheProblem) {
@@ -185,6 +223,8 @@ TEST(Reproduce, BadInputExitsWith2AndNamesTheProblem) {
       {"reproduce --out " + (blocker / "sub").string(), (blocker / "sub").string()},
       {"reproduce --set simulation.step=-1 --out " + (base_dir() / "bad5").string(), "step"},
       {"reproduce --report-only --out " + (base_dir() / "nothing_here").string(), "run.json"},
+      {"reproduce --resume", "--out"},
+      {"reproduce --resume --force --out " + (base_dir() / "bad6").string(), "exclude"},
   };
   for (const Case& c : cases) {
     const CliRun r = run(c.args + " --quiet");

@@ -82,6 +82,29 @@ TEST(Tune, CountsRolloutsWhoseStateWentNonFinite) {
   EXPECT_EQ(summary["best_cost"].get<double>(), 1e10);
 }
 
+TEST(Tune, AnExistingRunIsReplacedOnlyWithForce) {
+  const auto dir = fresh_dir("existing");
+  ASSERT_EQ(run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort).exit_code, 0);
+  const std::string first = slurp(dir / "summary.json");
+  CliRun r = run("tune --controller smc --tuner random_search --budget 10 --seed 2 --out " + dir.string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "summary.json"), first);
+  r = run("tune --controller smc --tuner random_search --budget 10 --seed 2 --force --out " + dir.string() + kShort);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "summary.json"))["seed"].get<int>(), 2);
+  // Nothing but the run's own files is replaced, not even with --force.
+  std::ofstream(dir / "notes.txt") << "mine";
+  r = run("tune --controller smc --tuner random_search --budget 10 --seed 3 --force --out " + dir.string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("notes.txt"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+  // A file in the way of --out.
+  r = run("tune --controller smc --tuner random_search --budget 10 --out " + (dir / "notes.txt").string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a directory"), std::string::npos) << r.output;
+}
+
 TEST(Tune, RejectsBadInputWithExitCode2) {
   struct Case { std::string args, mention; };
   const Case cases[] = {

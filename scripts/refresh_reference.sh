@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The one way to rewrite a committed reference under results/: every other command writes
+# into a new runs/<command>-<UTC time> (git-ignored) or into an --out it is given, and
+# refuses a non-empty one without --resume or --force.
+#
+#   scripts/refresh_reference.sh reproduction   # auvtune reproduce → results/reproduction
+#   scripts/refresh_reference.sh compare        # the reference tournament → results/compare
+#   scripts/refresh_reference.sh bench          # scripts/bench.sh → results/bench (benchmark JSON + summary.md)
+#   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
+#
+# Each replaces what that command wrote there (--force) with the settings the committed
+# files were made with; review the result with `git diff --stat results/` before
+# committing it. Builds nothing: run scripts/setup.sh first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+case "${1:-}" in
+  reproduction) build/auvtune reproduce --out results/reproduction --force --threads 2 --seed 1 ;;
+  compare) build/auvtune compare --controllers smc,sta,fsmc --out results/compare --force ;;
+  bench) bash scripts/bench.sh --out results/bench --force --no-build ;;
+  tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
+  *) sed -n '2,14p' "$0" >&2; exit 2 ;;
+esac
