@@ -129,19 +129,26 @@ void run_compare(const CompareOptions& o) {
   }
   if (o.resume || o.report_only) check_tournament(config);
   const std::vector<RunSpec> plan = plan_runs(config);
+  // Finished runs are kept; failed ones (recorded in failed.json) are tried again.
   std::vector<RunSpec> pending;
-  int on_disk = 0;
+  int finished = 0, failed_before = 0;
   for (const RunSpec& r : plan) {
-    if (run_state(config, r) == RunState::kPending) pending.push_back(r);
-    else ++on_disk;
+    const RunState state = run_state(config, r);
+    if (state == RunState::kFinished) {
+      ++finished;
+      continue;
+    }
+    if (state == RunState::kFailed) ++failed_before;
+    pending.push_back(r);
   }
   if (mpi.rank() == 0 && !o.report_only) write_tournament(config);
   std::string execution;
   int executed = 0;
   const bool quiet_rank = o.quiet || mpi.rank() != 0;
   if (mpi.rank() == 0 && !o.quiet)
-    std::cerr << "compare: " << plan.size() << " runs planned, " << on_disk << " on disk, " << pending.size()
-              << " to run" << (o.report_only ? " (--report-only: none are run)" : "") << "\n";
+    std::cerr << "compare: " << plan.size() << " runs planned, " << finished << " finished on disk, "
+              << failed_before << " failed before (tried again), " << pending.size() << " to run"
+              << (o.report_only ? " (--report-only: none are run)" : "") << "\n";
   if (mpi.size() > 1 || mpi_launched()) {
     execution = std::to_string(mpi.size()) + " MPI rank(s), static round-robin over the pending runs";
     mpi.barrier();  // every rank has computed `pending` before anyone writes
@@ -163,6 +170,12 @@ void run_compare(const CompareOptions& o) {
   const int loaded = build_report(config, setup);
   std::cout << "compare: " << loaded << "/" << plan.size() << " runs in the report; wrote "
             << (config.out_dir / "compare.md").string() << std::endl;
+  int failed = 0;
+  for (const RunSpec& r : plan) failed += run_state(config, r) == RunState::kFailed ? 1 : 0;
+  if (failed > 0)
+    throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(plan.size()) +
+                             " runs failed (their messages: " + (config.out_dir / "compare.md").string() +
+                             ", \"Failed runs\"); --resume --out " + config.out_dir.string() + " tries them again");
 }
 
 }  // namespace
@@ -184,7 +197,8 @@ void add_compare_command(CLI::App& app) {
                   "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");
   cmd->add_flag("--quick", opt->quick, "small tournament: 3 seeds, budget 300, horizon 5 s, 6 tuners");
   cmd->add_flag("--resume", opt->resume,
-                "continue the tournament in --out: skip its finished runs (a run made with other settings: exit 2)");
+                "continue the tournament in --out: skip its finished runs, try its failed ones again (a run made with "
+                "other settings: exit 2)");
   cmd->add_flag("--force", opt->force, "start the tournament in --out again: remove what compare wrote there first");
   cmd->add_flag("--report-only", opt->report_only, "run nothing; rebuild tables, plots and compare.md from disk");
   cmd->add_flag("--no-plots", opt->no_plots, "skip the PNGs");

@@ -212,6 +212,7 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     const std::filesystem::path dir = run_dir(config, run);
     write_file_atomically(dir / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
     write_tuning_outputs(dir, s, request);  // trace.csv, then summary.json (the "finished" mark)
+    std::filesystem::remove(dir / "failed.json");  // a failed run tried again
     return true;
   } catch (const std::exception& e) {
     write_failed(config, run, e.what());

@@ -208,12 +208,14 @@ TEST_F(Compare, KilledHalfWayThenResumedGivesIdenticalTables) {
   expect_same_tables(*reference_, dir);
 }
 
-TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedAndTheOthersFinish) {
+TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedTheOthersFinishAndResumeRetriesThem) {
   const fs::path dir = fresh_dir("failures");
-  const CliRun r = run("compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
-                       "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA "
-                       "--fail-run smc/pso/2 --crash-run sta/random_search/1 --out " + dir.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string base = "compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
+                           "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA ";
+  const CliRun r = run(base + "--fail-run smc/pso/2 --crash-run sta/random_search/1 --out " + dir.string());
+  // The report is written, and the exit code says that runs failed, and how many.
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("2 of 10 runs failed"), std::string::npos) << r.output;
   const fs::path thrown = dir / "runs/smc/pso/seed-2/failed.json";
   const fs::path crashed = dir / "runs/sta/random_search/seed-1/failed.json";
   ASSERT_TRUE(fs::exists(thrown));
@@ -227,13 +229,34 @@ TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedAndTheOthersFinish) {
   const std::string md = slurp(dir / "compare.md");
   EXPECT_NE(md.find("## Failed runs"), std::string::npos);
   EXPECT_NE(md.find("smc/pso/2"), std::string::npos);
-  // --resume keeps failed runs recorded (it does not retry them) and changes nothing.
-  const auto before = files_under(dir, "tables");
-  const CliRun again = run("compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
-                           "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA --resume --out " +
-                           dir.string());
+  // --resume tries the failed runs again (and only them): one fails again.
+  const auto finished_before = files_under(dir / "runs" / "smc" / "nlopt_LN_BOBYQA", "seed-1");
+  CliRun again = run(base + "--fail-run smc/pso/2 --resume --out " + dir.string());
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_NE(again.output.find("1 of 10 runs failed"), std::string::npos) << again.output;
+  EXPECT_FALSE(fs::exists(crashed));
+  EXPECT_TRUE(fs::exists(dir / "runs/sta/random_search/seed-1/summary.json"));
+  EXPECT_EQ(files_under(dir / "runs" / "smc" / "nlopt_LN_BOBYQA", "seed-1"), finished_before);
+  again = run(base + "--resume --out " + dir.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(files_under(dir, "tables"), before);
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 10);
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 0);
+  EXPECT_EQ(slurp(dir / "compare.md").find("## Failed runs"), std::string::npos);
+}
+
+TEST(CompareFailures, EveryRunFailingIsExit1AndResumeRunsThemAgain) {
+  const fs::path dir = fresh_dir("all_failed");
+  const std::string args = " compare --controllers smc --tuners pso,random_search --seeds 2 --budget 200 "
+                           "--set horizon=1 --threads 2 --quiet --no-plots --out " + dir.string();
+  // A file size limit of 20 KiB: every run's trace.csv is larger.
+  const CliRun r = run_shell("(ulimit -f 20; " + std::string(AUVTUNE_BINARY) + args + ")");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("4 of 4 runs failed"), std::string::npos) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 4);
+  const CliRun again = run_shell(std::string(AUVTUNE_BINARY) + args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 4);
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 0);
 }
 
 // A small tournament for the tests below: 1 controller x 2 stochastic tuners.
