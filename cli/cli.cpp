@@ -1,5 +1,6 @@
 #include "cli/cli.hpp"
 
+#include <csignal>
 #include <iostream>
 #include <stdexcept>
 
@@ -13,6 +14,9 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions* options) {
 }
 
 int run_cli(int argc, char** argv) {
+  // A file size limit (ulimit -f) makes write(2) fail with EFBIG, reported with the file's
+  // name like any other write error, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"auvtune: benchmark controller tuners on the AUV FSMC paper's closed loop"};
   app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION);
   app.require_subcommand(1);

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/cli.hpp"
+#include "support/atomic_file.hpp"
 #include "support/output_dir.hpp"
 #include "experiments/compare_plan.hpp"
 #include "reports/compare_report.hpp"
@@ -133,6 +134,7 @@ void run_compare(const CompareOptions& o) {
   std::vector<RunSpec> pending;
   int finished = 0, failed_before = 0;
   for (const RunSpec& r : plan) {
+    if (!o.report_only && mpi.rank() == 0) StagedDirectory::remove_leftovers(run_dir(config, r));  // of a killed compare
     const RunState state = run_state(config, r);
     if (state == RunState::kFinished) {
       ++finished;

@@ -26,34 +26,34 @@ struct SimulateOptions {
   double gradient_boundary_layer = 0.0;
 };
 
-void print_table(const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
+void print_table(std::FILE* out, const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
                  const Scenario& s) {
   const std::string column = table4_column(p.set_name);
-  std::printf("controller %s, parameters %s, scenario %s (h = %g s, T = %g s, %s)\n", controller.c_str(),
+  std::fprintf(out, "controller %s, parameters %s, scenario %s (h = %g s, T = %g s, %s)\n", controller.c_str(),
               p.set_name.empty() ? "(given)" : p.set_name.c_str(), s.name.c_str(), s.step_s, s.horizon_s,
               s.mode == ControllerMode::kSampled ? "sampled" : "continuous");
   const bool with_paper = !column.empty();
   if (with_paper)
-    std::printf("%-5s %-4s %12s %12s %9s\n", "chan", "idx", "ours", "paper", "dev");
+    std::fprintf(out, "%-5s %-4s %12s %12s %9s\n", "chan", "idx", "ours", "paper", "dev");
   else
-    std::printf("%-5s %-4s %12s\n", "chan", "idx", "ours");
+    std::fprintf(out, "%-5s %-4s %12s\n", "chan", "idx", "ours");
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 5; ++i) {
       const double ours = index_value(r.channel[c], i);
-      std::printf("%-5s %-4s %12.4f", channel_name(c), kIndexNames[i], ours);
+      std::fprintf(out, "%-5s %-4s %12.4f", channel_name(c), kIndexNames[i], ours);
       if (with_paper) {
         const auto theirs = paper_table4(column, kIndexNames[i], c);
-        if (theirs) std::printf(" %12.4f %+8.1f%%", *theirs, 100.0 * (ours - *theirs) / *theirs);
+        if (theirs) std::fprintf(out, " %12.4f %+8.1f%%", *theirs, 100.0 * (ours - *theirs) / *theirs);
       }
-      std::printf("\n");
+      std::fprintf(out, "\n");
     }
-  std::printf("objective (ITAE x+y+psi) %.6f", r.objective);
+  std::fprintf(out, "objective (ITAE x+y+psi) %.6f", r.objective);
   if (with_paper) {
     double sum = 0;
     for (int c = 0; c < 3; ++c) sum += paper_table4(column, "ITAE", c).value_or(0.0);
-    std::printf("   paper %.4f", sum);
+    std::fprintf(out, "   paper %.4f", sum);
   }
-  std::printf("\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
+  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
               r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
 }
 
@@ -67,7 +67,8 @@ void add_simulate_command(CLI::App& app) {
                   "a named set (paper-smc, paper-smc-pso, paper-sta-pso; centre = the middle of the box), v1,v2,... or a JSON file")
       ->required();
   add_scenario_options(cmd, &opt->scenario);
-  cmd->add_option("--trace", opt->trace_path, "write the trace (CSV) to this file");
+  cmd->add_option("--trace", opt->trace_path,
+                  "write the trace (CSV) to this file ('-': to stdout, the table then goes to stderr)");
   cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "print one JSON object");
   cmd->add_flag("--gradient", opt->gradient,
@@ -76,13 +77,16 @@ void add_simulate_command(CLI::App& app) {
                   "phi of the smoothed law the gradient is taken of (0 = the exact law)")
       ->capture_default_str();
   cmd->callback([opt] {
+    const bool trace_to_stdout = opt->trace_path == "-";
+    if (trace_to_stdout && opt->json) throw std::invalid_argument("--trace - and --json both write to stdout");
     const ControllerFamily family = parse_family(opt->controller);
     const Scenario scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
     const ParsedParameters p = parse_parameters(family, scenario, opt->params);
     Trace trace;
     const Indices<double> r =
         simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, opt->trace_every);
-    if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
+    if (trace_to_stdout) std::cout << trace_to_csv(trace) << std::flush;
+    else if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
     if (opt->json) {
       nlohmann::json j;
       j["controller"] = family_name(family);
@@ -99,7 +103,7 @@ void add_simulate_command(CLI::App& app) {
       }
       std::cout << j.dump() << std::endl;
     } else {
-      print_table(family_name(family), p, r, scenario);
+      print_table(trace_to_stdout ? stderr : stdout, family_name(family), p, r, scenario);
     }
   });
 }

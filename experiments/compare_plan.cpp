@@ -188,7 +188,10 @@ void write_failed(const CompareConfig& config, const RunSpec& run, const std::st
   j["message"] = message;
   j["run_key"] = run_key_of(config, run);
   j["fingerprint"] = fingerprint(j["run_key"]);
-  write_file_atomically(run_dir(config, run) / "failed.json", j.dump(2) + "\n");
+  // The run directory becomes exactly {failed.json}: nothing of an earlier attempt stays.
+  StagedDirectory staged(run_dir(config, run));
+  write_file_atomically(staged.path() / "failed.json", j.dump(2) + "\n");
+  staged.commit();
 }
 
 bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint) {
@@ -209,10 +212,12 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
       value.push_back(row.value);
       best.push_back(row.best_so_far);
     }
-    const std::filesystem::path dir = run_dir(config, run);
-    write_file_atomically(dir / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
-    write_tuning_outputs(dir, s, request);  // trace.csv, then summary.json (the "finished" mark)
-    std::filesystem::remove(dir / "failed.json");  // a failed run tried again
+    // The whole run directory at once (summary.json, trace.csv, best_so_far.csv), replacing
+    // an earlier failed attempt: never a new trace.csv beside an old summary.json.
+    StagedDirectory staged(run_dir(config, run));
+    write_file_atomically(staged.path() / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
+    write_tuning_outputs(staged.path(), s, request);
+    staged.commit();
     return true;
   } catch (const std::exception& e) {
     write_failed(config, run, e.what());

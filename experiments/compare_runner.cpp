@@ -177,6 +177,7 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
     active.erase(it);
     if (g_stop_signal) break;
     const std::filesystem::path dir = run_dir(config, run);
+    StagedDirectory::remove_leftovers(dir);  // of a worker that died while writing
     const bool ok_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!ok_exit && !std::filesystem::exists(dir / "summary.json") && !std::filesystem::exists(dir / "failed.json"))
       write_failed(config, run, describe_status(status));

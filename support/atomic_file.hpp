@@ -1,27 +1,86 @@
 // Complete files only: results are written to a temporary name beside the target and
-// renamed into place, so an interrupted run never leaves a half-written result.
+// renamed into place, so an interrupted or failed write never leaves a half-written result
+// (nor the temporary). What is renamed over is only ever a regular file: a symlink is
+// followed (the file it points to is replaced, the link stays), and a target that is not
+// a regular file (a device such as /dev/full, a FIFO, a socket) is written through, never
+// replaced. Errors name the file and the system's reason (strerror: "File too large",
+// "No space left on device"); the CLI ignores SIGXFSZ so a file size limit is such an
+// error, not a kill.
 #pragma once
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
+#include <system_error>
 
 namespace auvtune {
 
-inline void write_file_atomically(const std::filesystem::path& path, const std::string& contents) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << contents;
-    out.flush();
-    if (!out) throw std::runtime_error("write failed: " + tmp.string());
+namespace atomic_file_detail {
+
+[[noreturn]] inline void fail(const std::string& what, const std::filesystem::path& path, int error) {
+  throw std::runtime_error(what + " " + path.string() + ": " + std::strerror(error));
+}
+
+// 0 or the errno of the failed write.
+inline int write_all(int fd, const std::string& contents) {
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    done += static_cast<std::size_t>(n);
   }
-  std::filesystem::rename(tmp, path);
+  return 0;
+}
+
+// `path` with every symlink of its last component followed (a dangling link gives the
+// path it points to).
+inline std::filesystem::path follow_links(std::filesystem::path path) {
+  std::error_code ec;
+  for (int hops = 0; hops < 40 && std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)); ++hops) {
+    const std::filesystem::path link = std::filesystem::read_symlink(path, ec);
+    if (ec) break;
+    path = link.is_absolute() ? link : path.parent_path() / link;
+  }
+  return path;
+}
+
+}  // namespace atomic_file_detail
+
+inline void write_file_atomically(const std::filesystem::path& path, const std::string& contents) {
+  namespace d = atomic_file_detail;
+  const std::filesystem::path target = d::follow_links(path);
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) throw std::runtime_error("cannot write " + path.string() + ": it is a directory");
+    // A device, FIFO or socket: written through, never replaced.
+    const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) d::fail("cannot open", path, errno);
+    const int error = d::write_all(fd, contents);
+    const int close_error = ::close(fd) == 0 ? 0 : errno;
+    if (error || close_error) d::fail("cannot write", path, error ? error : close_error);
+    return;
+  }
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  const std::filesystem::path tmp = target.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) d::fail("cannot create", tmp, errno);
+  int error = d::write_all(fd, contents);
+  if (::close(fd) != 0 && !error) error = errno;
+  if (!error && ::rename(tmp.c_str(), target.c_str()) != 0) error = errno;
+  if (error) {
+    ::unlink(tmp.c_str());
+    d::fail("cannot write", path, error);
+  }
 }
 
 // A directory written under a temporary name beside `target` (.<name>.tmp.<pid>) and
@@ -52,6 +111,19 @@ class StagedDirectory {
 
   // Where to write the directory's files.
   const std::filesystem::path& path() const { return staging_; }
+
+  // Removes what a process killed while staging `target` left beside it
+  // (.<name>.tmp.<pid>, .<name>.old.<pid>). Only for a target no live process stages.
+  static void remove_leftovers(const std::filesystem::path& target) {
+    const std::filesystem::path parent = target.has_parent_path() ? target.parent_path() : ".";
+    const std::string tmp = "." + target.filename().string() + ".tmp.";
+    const std::string old = "." + target.filename().string() + ".old.";
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(parent, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind(tmp, 0) == 0 || n.rfind(old, 0) == 0) std::filesystem::remove_all(e.path(), ec);
+    }
+  }
 
   void commit() {
     std::error_code ec;

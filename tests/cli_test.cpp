@@ -5,6 +5,7 @@
 #include "tests/cli_runner.hpp"
 #include "support/atomic_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -126,6 +127,81 @@ TEST(Scripts, BenchRefusesANonEmptyOutWithoutForce) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
   EXPECT_EQ(auvtune::read_file(dir / "summary.md"), "committed\n");
+}
+
+// What --trace does with what it is given: a regular file is replaced whole, everything
+// else is written through and keeps its kind.
+class TraceTargets : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_file("x", "").parent_path() / "targets";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  std::filesystem::path dir_;
+  const std::string half_second_ = kSmc + "--set horizon=0.5 ";
+};
+
+int lines_of(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST_F(TraceTargets, ADeviceIsWrittenThroughAndItsErrorNamed) {
+  // A private copy of /dev/full when allowed (root), else /dev/full itself.
+  std::filesystem::path full = dir_ / "full";
+  if (auvtune::testing::run_shell("mknod " + full.string() + " c 1 7").exit_code != 0) full = "/dev/full";
+  const CliRun r = run(half_second_ + "--trace " + full.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + full.string() + ": No space left on device"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_character_file(full)) << full << " was replaced";
+}
+
+TEST_F(TraceTargets, AFifoIsWrittenThrough) {
+  const auto fifo = dir_ / "fifo", copy = dir_ / "copy.csv";
+  ASSERT_EQ(auvtune::testing::run_shell("mkfifo " + fifo.string()).exit_code, 0);
+  const CliRun r = auvtune::testing::run_shell("cat " + fifo.string() + " > " + copy.string() + " & " + AUVTUNE_BINARY +
+                                               " " + half_second_ + "--trace " + fifo.string() + "; s=$?; wait; exit $s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_EQ(lines_of(auvtune::read_file(copy)), 1 + 501);
+}
+
+TEST_F(TraceTargets, ASymlinkStaysALinkToTheNewTrace) {
+  const auto target = dir_ / "target.csv", link = dir_ / "link.csv", dangling = dir_ / "dangling.csv";
+  auvtune::write_file_atomically(target, "old\n");
+  std::filesystem::create_symlink("target.csv", link);
+  std::filesystem::create_symlink("made.csv", dangling);
+  ASSERT_EQ(run(half_second_ + "--trace " + link.string()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(lines_of(auvtune::read_file(target)), 1 + 501);
+  ASSERT_EQ(run(half_second_ + "--trace " + dangling.string()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(dangling));
+  EXPECT_EQ(lines_of(auvtune::read_file(dir_ / "made.csv")), 1 + 501);
+}
+
+TEST_F(TraceTargets, AFailedWriteSaysWhyAndLeavesNothingBehind) {
+  const auto file = dir_ / "big.csv";
+  auvtune::write_file_atomically(file, "old\n");
+  // 40 s at every step is megabytes; the limit is 20 KiB.
+  const CliRun r = auvtune::testing::run_shell("(ulimit -f 20; " + std::string(AUVTUNE_BINARY) + " " + kSmc +
+                                               "--trace " + file.string() + ")");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + file.string() + ": File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(auvtune::read_file(file), "old\n");
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST_F(TraceTargets, DashIsStdout) {
+  std::string command = "(";
+  command += AUVTUNE_BINARY;
+  command += " " + half_second_ + "--trace - 2>/dev/null)";
+  const CliRun r = auvtune::testing::run_shell(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("t_s,x_m,", 0), 0u) << r.output.substr(0, 200);
+  EXPECT_EQ(lines_of(r.output), 1 + 501);
+  EXPECT_FALSE(std::filesystem::exists("-"));
+  const CliRun both = run(half_second_ + "--trace - --json");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("stdout"), std::string::npos) << both.output;
 }
 
 TEST(Simulate, FailedRunLeavesNoTraceFile) {

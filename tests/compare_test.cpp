@@ -237,8 +237,11 @@ TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedTheOthersFinishAndResum
   EXPECT_FALSE(fs::exists(crashed));
   EXPECT_TRUE(fs::exists(dir / "runs/sta/random_search/seed-1/summary.json"));
   EXPECT_EQ(files_under(dir / "runs" / "smc" / "nlopt_LN_BOBYQA", "seed-1"), finished_before);
+  // A retried run's directory is replaced whole: nothing of the failed attempt stays.
+  { std::ofstream(dir / "runs/smc/pso/seed-2/stale.txt") << "x"; }
   again = run(base + "--resume --out " + dir.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_FALSE(fs::exists(dir / "runs/smc/pso/seed-2/stale.txt"));
   EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 10);
   EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 0);
   EXPECT_EQ(slurp(dir / "compare.md").find("## Failed runs"), std::string::npos);
@@ -253,6 +256,11 @@ TEST(CompareFailures, EveryRunFailingIsExit1AndResumeRunsThemAgain) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("4 of 4 runs failed"), std::string::npos) << r.output;
   EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 4);
+  // Each says why (the write failed: the file is too large) and no temporary is left.
+  EXPECT_NE(slurp(dir / "runs/smc/pso/seed-1/failed.json").find("trace.csv: File too large"), std::string::npos)
+      << slurp(dir / "runs/smc/pso/seed-1/failed.json");
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   const CliRun again = run_shell(std::string(AUVTUNE_BINARY) + args + " --resume");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 4);
