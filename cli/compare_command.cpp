@@ -3,6 +3,7 @@
 // tests, IOHprofiler logs, a slice plot and compare.md, all built from the run files on
 // disk. Layout: compare_plan.hpp; scheduling (processes / MPI ranks): compare_runner.hpp;
 // report: compare_report.hpp.
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <iostream>
@@ -12,7 +13,9 @@
 
 #include "cli/cli.hpp"
 #include "support/atomic_file.hpp"
+#include "support/format.hpp"
 #include "support/output_dir.hpp"
+#include "support/parse_number.hpp"
 #include "experiments/compare_plan.hpp"
 #include "reports/compare_report.hpp"
 #include "experiments/compare_runner.hpp"
@@ -41,23 +44,44 @@ const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh
 struct CompareOptions {
   std::string controllers = "all";
   std::string tuners;  // empty: the default list (or the quick list)
-  int seeds = -1;      // -1: 10 (quick: 3)
-  int budget = -1;     // -1: 5000 (quick: 300)
-  int threads = 0;     // 0: hardware concurrency
-  double horizon_s = 0;  // 0: the scenario's (quick: 5 s)
+  // Numbers as given (support/parse_number.hpp); empty: not given.
+  std::string seeds;      // default 10 (quick: 3)
+  std::string budget;     // default 5000 (quick: 300)
+  std::string threads;    // default: hardware concurrency
+  std::string horizon_s;  // default: the scenario's (quick: 5 s, unless --set gives the horizon)
   std::string out_dir;  // empty: a new runs/compare-<time>
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
   std::string worker_run, fail_run, crash_run;
   ScenarioOptions scenario;
 };
 
-std::vector<std::string> split_list(const std::string& text) {
+// "a,b,c": every entry non-empty and given once; throws std::invalid_argument naming the
+// option and the entry.
+std::vector<std::string> parse_list(const std::string& option, const std::string& text) {
+  if (text.empty()) throw std::invalid_argument(option + ": empty list");
   std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (item.empty()) throw std::invalid_argument(option + ": empty entry in '" + text + "'");
+    if (std::find(out.begin(), out.end(), item) != out.end())
+      throw std::invalid_argument(option + ": '" + item + "' is listed twice in '" + text + "'");
+    out.push_back(item);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
   return out;
+}
+
+// Whether an override "key=value" sets the horizon (an unknown key is reported later by
+// load_scenario, with its context).
+bool sets_horizon(const std::string& assignment) {
+  try {
+    return resolve_scenario_key(assignment.substr(0, assignment.find('='))) == "simulation.horizon";
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
 }
 
 std::string utc_now() {
@@ -67,29 +91,28 @@ std::string utc_now() {
   return buf;
 }
 
-CompareConfig make_config(const CompareOptions& o) {
+CompareConfig make_config(const CompareOptions& o, const CLI::App& cmd) {
   CompareConfig c;
   if (o.controllers == "all") c.controllers = controller_families();
   else
-    for (const std::string& name : split_list(o.controllers)) c.controllers.push_back(parse_family(name));
-  if (c.controllers.empty()) throw std::invalid_argument("--controllers: empty list");
+    for (const std::string& name : parse_list("--controllers", o.controllers)) c.controllers.push_back(parse_family(name));
   if (o.tuners == "all") c.tuners = tuners::tuner_names();
-  else if (o.tuners.empty()) c.tuners = o.quick ? kQuickTuners : kDefaultTuners;
-  else c.tuners = split_list(o.tuners);
+  else if (cmd.count("--tuners") == 0) c.tuners = o.quick ? kQuickTuners : kDefaultTuners;
+  else c.tuners = parse_list("--tuners", o.tuners);
   for (const std::string& t : c.tuners) tuners::tuner_info(t);  // unknown: invalid_argument
-  c.seeds = o.seeds >= 0 ? o.seeds : (o.quick ? 3 : 10);
-  c.budget = o.budget >= 0 ? o.budget : (o.quick ? 300 : 5000);
-  if (c.seeds < 1) throw std::invalid_argument("--seeds must be >= 1, got " + std::to_string(c.seeds));
-  if (c.budget < 1) throw std::invalid_argument("--budget must be >= 1, got " + std::to_string(c.budget));
-  c.overrides = o.scenario.overrides;
-  const double horizon = o.horizon_s > 0 ? o.horizon_s : (o.quick ? 5.0 : 0.0);
-  if (o.horizon_s < 0) throw std::invalid_argument("--horizon must be > 0");
-  if (horizon > 0) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "simulation.horizon=" << horizon;
-    c.overrides.push_back(os.str());
-  }
+  c.seeds = cmd.count("--seeds") ? static_cast<int>(parse_integer("--seeds", o.seeds, 1)) : (o.quick ? 3 : 10);
+  c.budget = cmd.count("--budget") ? static_cast<int>(parse_integer("--budget", o.budget, 1)) : (o.quick ? 300 : 5000);
+  // The horizon: --set and --horizon are explicit and beat --quick's 5 s; both at once is
+  // ambiguous.
+  const bool set_horizon =
+      std::any_of(o.scenario.overrides.begin(), o.scenario.overrides.end(), sets_horizon);
+  if (cmd.count("--horizon") && set_horizon)
+    throw std::invalid_argument("--horizon and --set simulation.horizon both give the horizon: give it once");
+  if (cmd.count("--horizon"))
+    c.overrides.push_back("simulation.horizon=" + format_double(parse_real("--horizon", o.horizon_s, Sign::kPositive)));
+  else if (o.quick && !set_horizon)
+    c.overrides.push_back("simulation.horizon=5");
+  c.overrides.insert(c.overrides.end(), o.scenario.overrides.begin(), o.scenario.overrides.end());
   c.scenario_file = o.scenario.scenario_file;
   c.scenario = load_scenario(o.scenario.scenario_file, c.overrides);
   c.out_dir = o.out_dir;
@@ -98,18 +121,19 @@ CompareConfig make_config(const CompareOptions& o) {
   return c;
 }
 
-void run_compare(const CompareOptions& o) {
+void run_compare(const CompareOptions& o, const CLI::App& cmd) {
   if (!o.worker_run.empty()) {  // a worker process: one run (its job on stdin), then exit
     run_worker_job(std::cin);
     return;
   }
   const MpiSession mpi;
-  CompareConfig config = make_config(o);
+  CompareConfig config = make_config(o, cmd);
   if (mpi.size() > 1) {  // every rank runs with rank 0's resolved scenario
     const nlohmann::json a = nlohmann::json::parse(mpi.broadcast(nlohmann::json(scenario_assignments(config.scenario)).dump()));
     config.scenario = load_scenario("", a.get<std::vector<std::string>>());
   }
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = cmd.count("--threads") ? static_cast<int>(parse_integer("--threads", o.threads, 1, 1024))
+                                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto start = std::chrono::steady_clock::now();
   const std::string started = utc_now();
 
@@ -194,7 +218,7 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--budget", opt->budget, "objective evaluations per run (default 5000; --quick 300)");
   cmd->add_option("--threads", opt->threads,
                   "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
-  cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5)");
+  cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5 unless --set gives it)");
   cmd->add_option("--out", opt->out_dir,
                   "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");
   cmd->add_flag("--quick", opt->quick, "small tournament: 3 seeds, budget 300, horizon 5 s, 6 tuners");
@@ -209,7 +233,7 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--fail-run", opt->fail_run)->group("");      // test hook: this run throws
   cmd->add_option("--crash-run", opt->crash_run)->group("");    // test hook: this run aborts
   add_scenario_options(cmd, &opt->scenario);
-  cmd->callback([opt] { run_compare(*opt); });
+  cmd->callback([opt, cmd] { run_compare(*opt, *cmd); });
 }
 
 }  // namespace auvtune

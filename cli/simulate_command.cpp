@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "support/atomic_file.hpp"
+#include "support/parse_number.hpp"
 #include "cli/cli.hpp"
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
@@ -20,10 +21,10 @@ struct SimulateOptions {
   std::string params;
   ScenarioOptions scenario;
   std::string trace_path;
-  int trace_every = 1;
+  std::string trace_every = "1";  // numbers parsed by support/parse_number.hpp
   bool json = false;
   bool gradient = false;
-  double gradient_boundary_layer = 0.0;
+  std::string gradient_boundary_layer = "0";
 };
 
 void print_table(std::FILE* out, const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
@@ -69,7 +70,7 @@ void add_simulate_command(CLI::App& app) {
   add_scenario_options(cmd, &opt->scenario);
   cmd->add_option("--trace", opt->trace_path,
                   "write the trace (CSV) to this file ('-': to stdout, the table then goes to stderr)");
-  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step")->check(CLI::PositiveNumber);
+  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step (>= 1)")->capture_default_str();
   cmd->add_flag("--json", opt->json, "print one JSON object");
   cmd->add_flag("--gradient", opt->gradient,
                 "also print dO/dtheta by autodiff (ceres::Jet) through the rollout");
@@ -77,6 +78,9 @@ void add_simulate_command(CLI::App& app) {
                   "phi of the smoothed law the gradient is taken of (0 = the exact law)")
       ->capture_default_str();
   cmd->callback([opt] {
+    const int trace_every = static_cast<int>(parse_integer("--trace-every", opt->trace_every, 1));
+    const double gradient_boundary_layer =
+        parse_real("--gradient-boundary-layer", opt->gradient_boundary_layer, Sign::kNonNegative);
     const bool trace_to_stdout = opt->trace_path == "-";
     if (trace_to_stdout && opt->json) throw std::invalid_argument("--trace - and --json both write to stdout");
     const ControllerFamily family = parse_family(opt->controller);
@@ -84,7 +88,7 @@ void add_simulate_command(CLI::App& app) {
     const ParsedParameters p = parse_parameters(family, scenario, opt->params);
     Trace trace;
     const Indices<double> r =
-        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, opt->trace_every);
+        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, trace_every);
     if (trace_to_stdout) std::cout << trace_to_csv(trace) << std::flush;
     else if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
     if (opt->json) {
@@ -94,11 +98,11 @@ void add_simulate_command(CLI::App& app) {
       j.update(indices_to_json(r));
       if (opt->gradient) {
         Scenario smoothed = scenario;
-        smoothed.boundary_layer = opt->gradient_boundary_layer;
+        smoothed.boundary_layer = gradient_boundary_layer;
         Eigen::VectorXd g;
         const double value = objective_gradient(family, smoothed, p.theta, &g);
         j["gradient"] = std::vector<double>(g.data(), g.data() + g.size());
-        j["gradient_boundary_layer"] = opt->gradient_boundary_layer;
+        j["gradient_boundary_layer"] = gradient_boundary_layer;
         j["gradient_objective"] = value;  // O of the (possibly smoothed) law the gradient belongs to
       }
       std::cout << j.dump() << std::endl;

@@ -6,6 +6,7 @@
 #include "support/atomic_file.hpp"
 #include "support/format.hpp"
 #include "support/output_dir.hpp"
+#include "support/parse_number.hpp"
 #include "experiments/progress_line.hpp"
 #include "experiments/tuning_run.hpp"
 #include "closed_loop/scenario_file.hpp"
@@ -17,15 +18,16 @@ namespace {
 struct TuneOptions {
   std::string controller = "smc";
   std::string tuner = "pso";
-  int budget = 5000;
-  std::uint64_t seed = 1;
-  int threads = 2;
+  // Numbers as given, parsed by support/parse_number.hpp (never by CLI11, which wraps).
+  std::string budget = "5000";
+  std::string seed = "1";
+  std::string threads = "2";
   std::string out_dir;
   bool json = false;
   bool quiet = false;
   bool list = false;
   bool force = false;
-  double gradient_boundary_layer = 0.0;
+  std::string gradient_boundary_layer = "0";
   std::vector<std::string> bounds;
   std::vector<std::string> tuner_options;
   ScenarioOptions scenario;
@@ -79,14 +81,13 @@ void add_tune_command(CLI::App& app) {
     r.family = parse_family(opt->controller);
     r.scenario = load_scenario(opt->scenario.scenario_file, opt->scenario.overrides);
     r.tuner = opt->tuner;
-    r.budget = opt->budget;
-    r.seed = opt->seed;
-    r.threads = opt->threads;
-    r.gradient_boundary_layer = opt->gradient_boundary_layer;
+    r.budget = static_cast<int>(parse_integer("--budget", opt->budget, 1));
+    r.seed = parse_seed("--seed", opt->seed);
+    r.threads = static_cast<int>(parse_integer("--threads", opt->threads, 1, 1024));
+    r.gradient_boundary_layer =
+        parse_real("--gradient-boundary-layer", opt->gradient_boundary_layer, Sign::kNonNegative);
     for (const auto& b : opt->bounds) r.bounds.push_back(parse_bound_override(b));
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
-    if (r.budget <= 0) throw std::invalid_argument("--budget must be > 0, got " + std::to_string(r.budget));
-    if (r.threads < 1) throw std::invalid_argument("--threads must be >= 1, got " + std::to_string(r.threads));
     if (!opt->out_dir.empty()) check_run_output(opt->out_dir, opt->force);
     const ProgressLine progress(family_name(r.family) + " " + r.tuner, opt->quiet);
     const tuners::Summary s = run_tuning(r, progress.callback());

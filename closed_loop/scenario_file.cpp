@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -237,6 +238,9 @@ void validate_scenario(const Scenario& s) {
   if (!(s.step_s > 0.0)) fail(w, "simulation.step must be > 0, got " + fmt(s.step_s));
   if (!(s.horizon_s > 0.0)) fail(w, "simulation.horizon must be > 0, got " + fmt(s.horizon_s));
   const double n = s.horizon_s / s.step_s;
+  if (!(n >= 0.5))
+    fail(w, "simulation.horizon " + fmt(s.horizon_s) + " is shorter than one step of " + fmt(s.step_s) +
+                " (a rollout needs at least one step)");
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
     fail(w, "simulation.horizon " + fmt(s.horizon_s) + " is not a whole number of steps of " + fmt(s.step_s) +
                 " (" + fmt(n) + " steps)");
@@ -264,6 +268,10 @@ void validate_scenario(const Scenario& s) {
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   Scenario s;
   if (!path.empty()) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) fail(path, "the scenario file does not exist");
+    if (std::filesystem::is_directory(status)) fail(path, "is a directory, not a scenario file");
     toml::table table;
     try {
       table = toml::parse_file(path);

@@ -13,9 +13,10 @@ namespace auvtune {
 // Loads `path` (empty: the built-in defaults, identical to scenarios/paper.toml) and
 // applies the overrides in order. `key` is a dotted key ("simulation.step") or a leaf
 // name that is unique across sections ("surface").
-// Throws std::invalid_argument naming the file, key and value for: malformed TOML,
-// unknown keys, wrong types, non-finite numbers, non-positive step or horizon, a horizon
-// that is not a whole number of steps, and every other out-of-range setting.
+// Throws std::invalid_argument naming the file, key and value for: a missing file or a
+// directory, malformed TOML, unknown keys, wrong types, non-finite numbers, non-positive
+// step or horizon, a horizon shorter than one step or not a whole number of steps, and
+// every other out-of-range setting.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // Every key with its value in `scenario` as "key=value", values in the shortest

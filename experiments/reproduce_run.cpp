@@ -41,8 +41,19 @@ void ReproduceOptions::validate() const {
     throw std::invalid_argument("--seeds must be >= 1, got " + std::to_string(robustness_seeds));
   if (trace_every < 1) throw std::invalid_argument("--trace-every must be >= 1, got " + std::to_string(trace_every));
   if (horizon_s != -1.0 && !(horizon_s > 0.0 && std::isfinite(horizon_s)))
-    throw std::invalid_argument("--horizon must be a positive number of seconds, got " + num(horizon_s));
+    throw std::invalid_argument("--horizon must be a positive number of seconds, got " + format_double(horizon_s));
   if (resume && force) throw std::invalid_argument("--resume and --force exclude each other");
+  if (horizon_s > 0)
+    for (const std::string& assignment : overrides) {
+      bool horizon = false;
+      try {
+        horizon = resolve_scenario_key(assignment.substr(0, assignment.find('='))) == "simulation.horizon";
+      } catch (const std::invalid_argument&) {
+        // an unknown key: load_scenario reports it with its context
+      }
+      if (horizon)
+        throw std::invalid_argument("--horizon and --set simulation.horizon both give the horizon: give it once");
+    }
   if (out_dir.empty() && (resume || force || report_only))
     throw std::invalid_argument(std::string(resume ? "--resume" : (force ? "--force" : "--report-only")) +
                                 " needs --out DIR");
@@ -50,7 +61,7 @@ void ReproduceOptions::validate() const {
 
 std::vector<std::string> ReproduceOptions::effective_overrides() const {
   std::vector<std::string> o = overrides;
-  if (horizon_s > 0) o.push_back("simulation.horizon=" + num(horizon_s));
+  if (horizon_s > 0) o.push_back("simulation.horizon=" + format_double(horizon_s));
   return o;
 }
 

@@ -102,6 +102,85 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"MissingScenarioFile", kSmc + "--scenario /nonexistent/s.toml", "/nonexistent/s.toml"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// Every number is checked where it enters: no bad value becomes a default, wraps or
+// saturates. Each case is cheap should it ever run (tiny budget and horizon).
+const std::string kTinyCompare = "compare --controllers smc --tuners random_search --seeds 1 --budget 5 --set horizon=0.01 ";
+const std::string kTinyTune = "tune --controller smc --tuner random_search --budget 5 --set horizon=0.01 --quiet ";
+const std::string kTinyReproduce = "reproduce --quick --budget 5 --horizon 0.01 --seeds 1 --quiet ";
+
+class EveryCommandRejects : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(EveryCommandRejects, WithExitCode2NamingOptionAndValue) {
+  const BadInput& c = GetParam();
+  const CliRun r = run(c.args);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(c.must_mention), std::string::npos) << "output was: " << r.output;
+  EXPECT_LT(r.output.size(), 400u) << r.output;  // one line, no 300-digit bound
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadNumbersAndLists, EveryCommandRejects,
+    ::testing::Values(
+        BadInput{"CompareNegativeBudget", "compare --controllers smc --tuners random_search --seeds 1 --set horizon=0.01 --budget -2", "--budget: expected an integer >= 1, got '-2'"},
+        BadInput{"CompareNegativeSeeds", "compare --controllers smc --tuners random_search --budget 5 --set horizon=0.01 --seeds -5", "--seeds: expected an integer >= 1, got '-5'"},
+        BadInput{"CompareNanHorizon", "compare --controllers smc --tuners random_search --seeds 1 --budget 5 --horizon nan",
+                 "--horizon: expected a finite number > 0, got 'nan'"},
+        BadInput{"CompareZeroThreads", kTinyCompare + "--threads 0", "--threads: expected an integer in [1, 1024], got '0'"},
+        BadInput{"CompareDuplicateTuner", "compare --controllers smc --tuners pso,pso --seeds 1 --budget 5 --set horizon=0.01",
+                 "--tuners: 'pso' is listed twice"},
+        BadInput{"CompareOnlyCommas", "compare --controllers smc --tuners ,,, --seeds 1 --budget 5 --set horizon=0.01",
+                 "--tuners: empty entry in ',,,'"},
+        BadInput{"CompareEmptyEntry", "compare --controllers smc, --tuners random_search --seeds 1 --budget 5",
+                 "--controllers: empty entry in 'smc,'"},
+        BadInput{"CompareEmptyTunerList", "compare --controllers smc --tuners '' --seeds 1 --budget 5",
+                 "--tuners: empty list"},
+        BadInput{"CompareDuplicateController", "compare --controllers sta,sta --tuners random_search --seeds 1 --budget 5",
+                 "--controllers: 'sta' is listed twice"},
+        BadInput{"CompareHorizonTwice", kTinyCompare + "--quick --horizon 2", "give it once"},
+        BadInput{"ReproduceNegativeBudget", "reproduce --quick --horizon 0.01 --seeds 1 --quiet --budget -1",
+                 "--budget: expected an integer >= 1, got '-1'"},
+        BadInput{"ReproduceNegativeHorizon", "reproduce --quick --budget 5 --seeds 1 --quiet --horizon -1",
+                 "--horizon: expected a finite number > 0, got '-1'"},
+        BadInput{"ReproduceNanHorizon", "reproduce --quick --budget 5 --seeds 1 --quiet --horizon nan", "got 'nan'"},
+        BadInput{"ReproduceNegativeSeed", kTinyReproduce + "--seed -1", "--seed: expected an integer in [0, 2^64), got '-1'"},
+        BadInput{"ReproduceZeroTraceEvery", kTinyReproduce + "--trace-every 0", "--trace-every: expected an integer >= 1, got '0'"},
+        BadInput{"ReproduceHorizonTwice", kTinyReproduce + "--set horizon=3", "give it once"},
+        BadInput{"TuneNegativeSeed", kTinyTune + "--seed -1", "--seed: expected an integer in [0, 2^64), got '-1'"},
+        BadInput{"TuneSeedTooLarge", kTinyTune + "--seed 18446744073709551616", "got '18446744073709551616'"},
+        BadInput{"TuneSeedWithSign", kTinyTune + "--seed +3", "got '+3'"},
+        BadInput{"TuneFractionalBudget", "tune --controller smc --tuner random_search --set horizon=0.01 --budget 1e3",
+                 "--budget: expected an integer >= 1, got '1e3'"},
+        BadInput{"TuneNegativeBoundaryLayer", kTinyTune + "--gradient-boundary-layer -1",
+                 "--gradient-boundary-layer: expected a finite number >= 0, got '-1'"},
+        BadInput{"TuneNanBoundaryLayer", kTinyTune + "--gradient-boundary-layer nan", "got 'nan'"},
+        BadInput{"TuneInfBoundaryLayer", kTinyTune + "--gradient-boundary-layer inf", "got 'inf'"},
+        BadInput{"SimulateNanBoundaryLayer", kSmc + "--gradient --gradient-boundary-layer nan",
+                 "--gradient-boundary-layer: expected a finite number >= 0, got 'nan'"},
+        BadInput{"SimulateZeroTraceEvery", kSmc + "--trace-every 0", "--trace-every: expected an integer >= 1, got '0'"},
+        BadInput{"ScenarioIsADirectory", kSmc + "--scenario /tmp", "/tmp: is a directory, not a scenario file"},
+        BadInput{"ScenarioMissing", kSmc + "--scenario /nonexistent/s.toml", "the scenario file does not exist"},
+        BadInput{"ZeroStepRollout", kSmc + "--set step=1e10 --set horizon=1", "shorter than one step"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Numbers, TheLargestSeedIsTakenExactly) {
+  const auto dir = temp_file("x", "").parent_path() / "largest_seed";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run(kTinyTune + "--seed 18446744073709551615 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(auvtune::read_file(dir / "summary.json"));
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+}
+
+TEST(Numbers, AnExplicitHorizonBeatsQuick) {
+  const auto dir = temp_file("x", "").parent_path() / "quick_horizon";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("compare --quick --controllers smc --tuners random_search --seeds 1 --budget 5 --set horizon=0.5 "
+                       "--quiet --no-plots --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(auvtune::read_file(dir / "runs/smc/random_search/seed-1/summary.json"));
+  EXPECT_EQ(j["horizon_s"].get<double>(), 0.5);
+}
+
 TEST(Simulate, RejectsMalformedAndUnknownKeysInScenarioFiles) {
   const auto bad_syntax = temp_file("bad.toml", "[simulation\nstep = 0.001\n");
   CliRun r = run(kSmc + "--scenario " + bad_syntax.string());
