@@ -159,7 +159,10 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
   int finished = 0, failed_before = 0;
   for (const RunSpec& r : plan) {
     if (!o.report_only && mpi.rank() == 0) StagedDirectory::remove_leftovers(run_dir(config, r));  // of a killed compare
-    const RunState state = run_state(config, r);
+    std::string unreadable;
+    const RunState state = run_state(config, r, &unreadable);
+    if (!unreadable.empty() && mpi.rank() == 0)
+      std::cerr << "compare: run " << r.id() << ": " << unreadable << "; the run is done again\n";
     if (state == RunState::kFinished) {
       ++finished;
       continue;

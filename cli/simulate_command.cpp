@@ -105,6 +105,7 @@ void add_simulate_command(CLI::App& app) {
         j["gradient_boundary_layer"] = gradient_boundary_layer;
         j["gradient_objective"] = value;  // O of the (possibly smoothed) law the gradient belongs to
       }
+      nonfinite_as_text(&j);
       std::cout << j.dump() << std::endl;
     } else {
       print_table(trace_to_stdout ? stderr : stdout, family_name(family), p, r, scenario);

@@ -65,6 +65,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   }
   for (const std::exception_ptr& error : errors)
     if (error) std::rethrow_exception(error);
+  for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does
   return out;
 }
 

@@ -127,7 +127,9 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                          Trace* trace, int trace_every) {
   check_parameters(family, scenario, theta);
-  return family->simulate(scenario, theta.data(), trace, trace_every);
+  Indices<double> r = family->simulate(scenario, theta.data(), trace, trace_every);
+  score_nonfinite_objective(&r);
+  return r;
 }
 
 }  // namespace auvtune

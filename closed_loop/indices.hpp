@@ -19,7 +19,8 @@ struct ChannelIndices {
   S rmse = S(0.0);  // sqrt(mean e²)
 };
 
-// A finite, large objective for rollouts whose state went non-finite (SPEC §3).
+// A finite, large objective for rollouts whose state went non-finite, or whose objective
+// did (a finite state far from the reference can overflow ITAE: ζ(0) = 1e308).
 inline constexpr double kNonFinitePenalty = 1.0e10;
 
 template <typename S>
@@ -28,8 +29,17 @@ struct Indices {
   S objective = S(0.0);       // ITAE_x + ITAE_y + ITAE_ψ, or kNonFinitePenalty
   S control_effort = S(0.0);  // ∫‖τ‖² dt (N², trapezoid)
   S chattering = S(0.0);      // Σ_n ‖τ(t_n+1) − τ(t_n)‖₁
-  bool nonfinite = false;     // the state went non-finite; objective is the penalty
+  bool nonfinite = false;     // the state or the objective went non-finite; objective is the penalty
   long steps_completed = 0;   // steps integrated before the end (or the blow-up)
 };
+
+// Scores a non-finite objective as the penalty, flagged nonfinite (every path of
+// simulate / simulate_batch ends here; a finite objective is left untouched).
+inline void score_nonfinite_objective(Indices<double>* r) {
+  if (!(r->objective - r->objective == 0.0)) {  // inf or NaN
+    r->objective = kNonFinitePenalty;
+    r->nonfinite = true;
+  }
+}
 
 }  // namespace auvtune

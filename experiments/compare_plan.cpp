@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "support/atomic_file.hpp"
+#include "experiments/json_numbers.hpp"
 #include "experiments/run_store.hpp"
 #include "experiments/tuning_run.hpp"
 #include "tuners/trace.hpp"
@@ -128,15 +129,32 @@ void check_run_key(const CompareConfig& config, const RunSpec& run, const std::f
 
 }  // namespace
 
-RunState run_state(const CompareConfig& config, const RunSpec& run) {
+namespace {
+
+// The file parsed, or std::nullopt with *why set if it is not valid JSON.
+std::optional<nlohmann::json> parse_run_file(const std::filesystem::path& file, std::string* why) {
+  try {
+    return nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    if (why) *why = file.string() + " is corrupt (" + e.what() + ")";
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+RunState run_state(const CompareConfig& config, const RunSpec& run, std::string* unreadable) {
   const std::filesystem::path dir = run_dir(config, run);
   if (std::filesystem::exists(dir / "summary.json")) {
-    check_run_key(config, run, dir / "summary.json", nlohmann::json::parse(read_file(dir / "summary.json")));
+    const std::optional<nlohmann::json> j = parse_run_file(dir / "summary.json", unreadable);
+    if (!j) return RunState::kPending;  // done again
+    check_run_key(config, run, dir / "summary.json", *j);
     return RunState::kFinished;
   }
   if (std::filesystem::exists(dir / "failed.json")) {
-    const nlohmann::json j = nlohmann::json::parse(read_file(dir / "failed.json"));
-    if (j.contains("run_key")) check_run_key(config, run, dir / "failed.json", j);
+    const std::optional<nlohmann::json> j = parse_run_file(dir / "failed.json", unreadable);
+    if (!j) return RunState::kPending;
+    if (j->contains("run_key")) check_run_key(config, run, dir / "failed.json", *j);
     return RunState::kFailed;
   }
   return RunState::kPending;
@@ -240,14 +258,14 @@ std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& ru
     return r;
   }
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
-  r.found_cost = j.at("best_cost").get<double>();
+  r.found_cost = number_of(j.at("best_cost"));
   r.evaluations_used = j.at("evaluations_used").get<int>();
-  r.wall_time_s = j.at("wall_time_s").get<double>();
-  r.best_theta = j.at("best_theta").get<std::vector<double>>();
+  r.wall_time_s = number_of(j.at("wall_time_s"));
+  for (const nlohmann::json& x : j.at("best_theta")) r.best_theta.push_back(number_of(x));
   r.message = j.value("termination_reason", std::string());
   if (j.contains("validated")) {
-    r.validated_mean = j["validated"].at("mean").get<double>();
-    r.validated_stddev = j["validated"].at("stddev").get<double>();
+    r.validated_mean = number_of(j["validated"].at("mean"));
+    r.validated_stddev = number_of(j["validated"].at("stddev"));
   } else {
     r.validated_mean = r.found_cost;
   }

@@ -64,8 +64,10 @@ enum class RunState { kPending, kFinished, kFailed };
 // Finished: summary.json exists; failed: failed.json exists. Throws std::invalid_argument
 // naming the first differing field if the run on disk was made with another run key
 // (another scenario, budget, seed, tuner options, code version, ...): a --resume into a
-// directory of another tournament.
-RunState run_state(const CompareConfig& config, const RunSpec& run);
+// directory of another tournament. A summary.json or failed.json that is not valid JSON
+// makes the run pending (it is done again) and, if `unreadable` is given, says which
+// file and why there.
+RunState run_state(const CompareConfig& config, const RunSpec& run, std::string* unreadable = nullptr);
 
 // DIR/compare.json: the settings every run of the tournament shares (format, code
 // version, budget, the resolved scenario), plus the lists it was last run with.

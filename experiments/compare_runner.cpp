@@ -17,6 +17,7 @@
 
 #include "support/atomic_file.hpp"
 #include "closed_loop/scenario_file.hpp"
+#include "experiments/json_numbers.hpp"
 #include "experiments/run_store.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
@@ -100,9 +101,9 @@ void report_done(const CompareConfig& config, const RunSpec& run, int done, int 
     if (std::filesystem::exists(dir / "summary.json")) {
       const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
       char buf[160];
-      std::snprintf(buf, sizeof buf, "best %.6g, validated %.6g, %d evals, %.1f s", j["best_cost"].get<double>(),
-                    j.contains("validated") ? j["validated"]["mean"].get<double>() : j["best_cost"].get<double>(),
-                    j["evaluations_used"].get<int>(), j["wall_time_s"].get<double>());
+      std::snprintf(buf, sizeof buf, "best %.6g, validated %.6g, %d evals, %.1f s", number_of(j["best_cost"]),
+                    number_of(j.contains("validated") ? j["validated"]["mean"] : j["best_cost"]),
+                    j["evaluations_used"].get<int>(), number_of(j["wall_time_s"]));
       what = buf;
     } else if (std::filesystem::exists(dir / "failed.json")) {
       what = "FAILED: " + nlohmann::json::parse(read_file(dir / "failed.json")).value("message", std::string());

@@ -6,6 +6,7 @@
 
 #include "closed_loop/indices.hpp"
 #include "closed_loop/rollout.hpp"
+#include "experiments/json_numbers.hpp"
 
 namespace auvtune {
 
@@ -33,6 +34,7 @@ inline nlohmann::json indices_to_json(const Indices<double>& r) {
   j["chattering"] = r.chattering;
   j["nonfinite"] = r.nonfinite;
   j["steps_completed"] = r.steps_completed;
+  nonfinite_as_text(&j);  // an overflowed index is "inf", never null
   return j;
 }
 

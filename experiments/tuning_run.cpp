@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "support/atomic_file.hpp"
+#include "experiments/json_numbers.hpp"
 #include "experiments/run_store.hpp"
 #include "objectives/auv_objective.hpp"
 #include "tuners/evaluation_budget.hpp"
@@ -108,7 +109,7 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
   j["best_cost"] = s.best_cost;
   j["initial_cost"] = s.initial_cost;
   j["evaluations_used"] = s.evaluations_used;
-  // Rollouts whose state went non-finite score exactly the penalty (SPEC §3): count them.
+  // Rollouts whose state or objective went non-finite score exactly the penalty: count them.
   int nonfinite = 0;
   for (const tuners::TraceRow& row : s.trace) nonfinite += row.value == kNonFinitePenalty ? 1 : 0;
   j["nonfinite_rollouts"] = nonfinite;
@@ -120,6 +121,7 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
                       {"max", s.validated.max}, {"values", s.validated.values}};
   }
   j["brief_report"] = s.BriefReport();
+  nonfinite_as_text(&j);  // "inf", never null (experiments/json_numbers.hpp)
   j["run_key"] = run_key(r);  // what decided this result (experiments/run_store.hpp)
   j["fingerprint"] = fingerprint(j["run_key"]);
   return j;

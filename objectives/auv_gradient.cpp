@@ -18,7 +18,7 @@ double jet_gradient(const Scenario& scenario, const Eigen::VectorXd& theta, Eige
   for (int i = 0; i < N; ++i) theta_jet[i] = J(theta[i], i);
   const Indices<J> r = rollout<J, Controller>(scenario, theta_jet);
   gradient->resize(N);
-  if (r.nonfinite) {
+  if (r.nonfinite || !std::isfinite(r.objective.a)) {  // scored as simulate() scores it
     gradient->setZero();
     return kNonFinitePenalty;
   }

@@ -333,6 +333,23 @@ TEST(CompareOutput, ANewRunsFolderByDefaultAndForceStartsAgain) {
   fs::remove_all(root);
 }
 
+TEST(CompareResume, ACorruptSummaryIsNamedAndItsRunDoneAgain) {
+  const fs::path dir = fresh_dir("corrupt");
+  ASSERT_EQ(run(small_compare(2, "", dir)).exit_code, 0);
+  const fs::path broken = dir / "runs/smc/pso/seed-2/summary.json";
+  const auto good = nlohmann::json::parse(slurp(broken));
+  for (const std::string& bad : {good.dump().substr(0, good.dump().size() / 2), std::string("{ not json")}) {
+    { std::ofstream(broken) << bad; }
+    const CliRun r = run(small_compare(2, "--resume", dir));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(broken.string() + " is corrupt"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("done again"), std::string::npos) << r.output;
+    const auto again = nlohmann::json::parse(slurp(broken));  // done again, with the same result
+    EXPECT_EQ(again["best_cost"], good["best_cost"]);
+    EXPECT_EQ(again["best_theta"], good["best_theta"]);
+  }
+}
+
 TEST(CompareResume, EditingTheScenarioFileDuringACompareChangesNoRun) {
   const fs::path dir = fresh_dir("edited_scenario");
   fs::create_directories(dir.parent_path());

@@ -82,6 +82,41 @@ TEST(Tune, CountsRolloutsWhoseStateWentNonFinite) {
   EXPECT_EQ(summary["best_cost"].get<double>(), 1e10);
 }
 
+TEST(Tune, ANonFiniteObjectiveScoresThePenaltyAndIsCounted) {
+  // ζ(0) x = 1e308: the state stays finite but ITAE overflows to inf in every rollout.
+  const auto dir = fresh_dir("inf_itae");
+  const CliRun t = run("tune --controller smc --tuner random_search --budget 10 --seed 1 --set initial.x=1e308 --quiet "
+                       "--out " + dir.string());
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const std::string text = slurp(dir / "summary.json");
+  EXPECT_EQ(text.find("null"), std::string::npos) << "no number may be written as null";
+  const auto summary = nlohmann::json::parse(text);
+  EXPECT_EQ(summary["best_cost"].get<double>(), 1e10);
+  EXPECT_EQ(summary["nonfinite_rollouts"].get<int>(), 10);
+  // The best point is an evaluated one (the first, all being equal), not the box centre.
+  std::stringstream trace(slurp(dir / "trace.csv"));
+  std::string header, first;
+  std::getline(trace, header);
+  std::getline(trace, first);
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+    return out;
+  }(first);
+  ASSERT_EQ(cells.size(), 4u + 6u);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(summary["best_theta"][i].get<double>(), std::stod(cells[4 + i])) << i;
+  // simulate says the same, and writes the overflowed indices as text, not null.
+  const CliRun s = run("simulate --controller smc --params paper-smc --set initial.x=1e308 --json");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_EQ(s.output.find("null"), std::string::npos) << s.output;
+  const auto sim = nlohmann::json::parse(s.output);
+  EXPECT_EQ(sim["objective"].get<double>(), 1e10);
+  EXPECT_TRUE(sim["nonfinite"].get<bool>());
+  EXPECT_EQ(sim["indices"]["x"]["ITAE"], "inf");
+}
+
 TEST(Tune, AnExistingRunIsReplacedOnlyWithForce) {
   const auto dir = fresh_dir("existing");
   ASSERT_EQ(run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort).exit_code, 0);
