@@ -13,6 +13,7 @@
 
 #include "cli/cli.hpp"
 #include "support/atomic_file.hpp"
+#include "support/dir_lock.hpp"
 #include "support/format.hpp"
 #include "support/output_dir.hpp"
 #include "support/parse_number.hpp"
@@ -139,6 +140,7 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
 
   // Where to write: a new runs/compare-<time>, or --out under the rule of
   // support/output_dir.hpp (a non-empty one needs --resume or --force).
+  std::unique_ptr<DirectoryLock> lock;  // held until the report is written
   if (o.out_dir.empty()) {
     if (o.resume || o.report_only)
       throw std::invalid_argument(std::string(o.resume ? "--resume" : "--report-only") +
@@ -147,7 +149,15 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
     std::string dir;
     if (mpi.rank() == 0) dir = claim_default_output_dir("compare").string();
     config.out_dir = mpi.broadcast(dir);
+    if (mpi.rank() == 0) lock = std::make_unique<DirectoryLock>(config.out_dir, "compare");
   } else {
+    // One compare at a time per directory (support/dir_lock.hpp), then the rule for a
+    // non-empty --out, read under the lock.
+    check_output_dir(config.out_dir, o.resume || o.report_only || o.force, false);  // a file in the way
+    if (mpi.rank() == 0) {
+      std::filesystem::create_directories(config.out_dir);
+      lock = std::make_unique<DirectoryLock>(config.out_dir, "compare");
+    }
     check_output_dir(config.out_dir, o.resume || o.report_only, o.force);
     if (o.force && mpi.rank() == 0) remove_owned_entries(config.out_dir, kCompareOutputs);
     mpi.barrier();

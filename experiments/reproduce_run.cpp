@@ -10,12 +10,14 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
 
 #include "support/atomic_file.hpp"
+#include "support/dir_lock.hpp"
 #include "support/output_dir.hpp"
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
@@ -682,16 +684,22 @@ int run_reproduction(const ReproduceOptions& options) {
     if (!fs::exists(options.out_dir / "run.json"))
       throw std::invalid_argument("--report-only: '" + (options.out_dir / "run.json").string() +
                                   "' not found (run the reproduction first)");
+    const DirectoryLock lock(options.out_dir, "reproduce");
     if (options.build_report) options.build_report(options.out_dir, true);
     return 0;
   }
   // Bad input is reported before any work or any file.
   validate_scenario(load_scenario(options.scenario_file, options.effective_overrides()));
   ReproduceOptions o = options;
+  std::unique_ptr<DirectoryLock> lock;  // one reproduction at a time per directory
   if (o.out_dir.empty()) {
     o.out_dir = claim_default_output_dir("reproduce");
+    lock = std::make_unique<DirectoryLock>(o.out_dir, "reproduce");
   } else {
-    check_output_dir(o.out_dir, o.resume, o.force);
+    check_output_dir(o.out_dir, true, false);  // a file in the way
+    check_writable(o.out_dir);
+    lock = std::make_unique<DirectoryLock>(o.out_dir, "reproduce");
+    check_output_dir(o.out_dir, o.resume, o.force);  // read under the lock
     if (o.force) remove_owned_entries(o.out_dir, kReproduceOutputs);
   }
   check_writable(o.out_dir);

@@ -15,6 +15,8 @@
 #include <string>
 #include <sys/wait.h>
 #include <thread>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include "reports/compare_stats.hpp"
@@ -348,6 +350,32 @@ TEST(CompareResume, ACorruptSummaryIsNamedAndItsRunDoneAgain) {
     EXPECT_EQ(again["best_cost"], good["best_cost"]);
     EXPECT_EQ(again["best_theta"], good["best_theta"]);
   }
+}
+
+TEST(CompareLock, ASecondCompareIntoTheSameOutIsKeptOut) {
+  const fs::path dir = fresh_dir("locked");
+  fs::create_directories(dir);
+  // This test process plays the first compare: it holds DIR/.lock.
+  const int fd = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT, 0666);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string pid = std::to_string(getpid()) + "\n";
+  ASSERT_EQ(::write(fd, pid.data(), pid.size()), static_cast<ssize_t>(pid.size()));
+  for (const std::string extra : {"", "--resume", "--force"}) {
+    const CliRun r = run(small_compare(1, extra, dir));
+    EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.output;
+    EXPECT_NE(r.output.find("is in use by another compare (process " + std::to_string(getpid()) + ")"),
+              std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "runs"));
+  EXPECT_FALSE(fs::exists(dir / "wall/sessions.csv"));
+  const CliRun other = run("reproduce --quick --budget 5 --horizon 0.01 --seeds 1 --quiet --resume --out " + dir.string());
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("in use"), std::string::npos) << other.output;
+  ::close(fd);  // the first one ends: the lock goes with it
+  const CliRun r = run(small_compare(1, "", dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 2);
 }
 
 TEST(CompareResume, EditingTheScenarioFileDuringACompareChangesNoRun) {
