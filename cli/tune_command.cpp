@@ -96,17 +96,20 @@ void add_tune_command(CLI::App& app) {
       write_tuning_outputs(staged.path(), s, r);
       staged.commit();
     }
-    if (opt->json)
+    if (opt->json) {
       std::cout << summary_to_json(s, r).dump(2) << std::endl;
-    else if (!opt->quiet)
-      std::cout << s.BriefReport() << std::endl;
+      if (!opt->out_dir.empty())
+        std::cerr << "wrote " << (std::filesystem::path(opt->out_dir) / "summary.json").string() << ", trace.csv\n";
+    }
+    if (!opt->json && !opt->quiet) std::cout << s.BriefReport() << std::endl;
     if (!opt->json) {  // what was found and where it went, also with --quiet
       const ParameterSpec spec = parameter_spec(r.family, r.scenario);
       std::cout << "best cost " << format_double(s.best_cost) << " at";
       for (Eigen::Index i = 0; i < s.best_theta.size(); ++i)
         std::cout << ' ' << spec.names[static_cast<std::size_t>(i)] << '=' << format_double(s.best_theta[i]);
       std::cout << '\n';
-      if (!opt->out_dir.empty()) std::cout << "wrote " << opt->out_dir << "/summary.json, trace.csv\n";
+      if (!opt->out_dir.empty())
+        std::cout << "wrote " << (std::filesystem::path(opt->out_dir) / "summary.json").string() << ", trace.csv\n";
     }
   });
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <sstream>
@@ -272,6 +275,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     const auto status = std::filesystem::status(path, ec);
     if (!std::filesystem::exists(status)) fail(path, "the scenario file does not exist");
     if (std::filesystem::is_directory(status)) fail(path, "is a directory, not a scenario file");
+    if (std::FILE* f = std::fopen(path.c_str(), "r")) std::fclose(f);
+    else fail(path, std::string("the scenario file cannot be read: ") + std::strerror(errno));
     toml::table table;
     try {
       table = toml::parse_file(path);

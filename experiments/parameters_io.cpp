@@ -14,6 +14,10 @@ ParsedParameters parse_parameters(ControllerFamily family, const Scenario& scena
   ParsedParameters out;
   const bool looks_like_file = text.size() > 5 && text.substr(text.size() - 5) == ".json";
   std::error_code ec;  // a long value list is not a file name: never throw "File name too long"
+  if (std::filesystem::is_directory(text, ec))
+    throw std::invalid_argument("--params: '" + text + "' is a directory, not a parameter file (give its summary.json)");
+  if (looks_like_file && !std::filesystem::exists(text, ec))
+    throw std::invalid_argument("--params: parameter file '" + text + "' does not exist");
   if (looks_like_file || std::filesystem::is_regular_file(text, ec)) {
     nlohmann::json j;
     try {

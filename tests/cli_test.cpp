@@ -19,8 +19,10 @@ namespace {
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
+const std::filesystem::path kScratch = auvtune::testing::scratch_dir("cli_test");
+
 std::filesystem::path temp_file(const std::string& name, const std::string& contents) {
-  const auto dir = std::filesystem::temp_directory_path() / ("auvtune_cli_test_" + std::to_string(getpid()));
+  const auto dir = kScratch;
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << contents;
@@ -99,7 +101,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"WrongLength", "simulate --controller smc --params 1,2,3", "got 3"},
         BadInput{"NonFiniteParameter", "simulate --controller smc --params 3,3,2,5,inf,3", "k_y"},
         BadInput{"NotANumber", "simulate --controller smc --params 3,3,2,5,x,3", "'x'"},
-        BadInput{"MissingScenarioFile", kSmc + "--scenario /nonexistent/s.toml", "/nonexistent/s.toml"}),
+        BadInput{"MissingScenarioFile", kSmc + "--scenario /nonexistent/s.toml", "/nonexistent/s.toml: the scenario file does not exist"},
+        BadInput{"ParamsIsADirectory", "simulate --controller smc --params /tmp", "'/tmp' is a directory, not a parameter file"},
+        BadInput{"MissingParamsFile", "simulate --controller smc --params /nonexistent/p.json", "'/nonexistent/p.json' does not exist"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // Every number is checked where it enters: no bad value becomes a default, wraps or

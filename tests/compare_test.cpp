@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "reports/compare_stats.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace {
 
@@ -41,8 +42,10 @@ CliRun run_shell(const std::string& cmd) {
 
 CliRun run(const std::string& args) { return run_shell(std::string(AUVTUNE_BINARY) + " " + args); }
 
+const fs::path kScratch = auvtune::testing::scratch_dir("compare_test");
+
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("auvtune_compare_test_" + std::to_string(getpid())) / name;
+  const fs::path dir = kScratch / name;
   fs::remove_all(dir);
   return dir;
 }
@@ -91,14 +94,21 @@ void expect_same_tables(const fs::path& a, const fs::path& b) {
 
 // The uninterrupted reference, made once per build of the binary: ctest runs every test
 // in its own process, so the directory is keyed on the binary's modification time and
-// shared (made with --resume, so concurrent tests at most compute the same runs twice).
+// shared (made with --resume; a test process that finds it locked by another waits).
 class Compare : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     reference_ = new fs::path(fs::temp_directory_path() /
                               ("auvtune_compare_test_reference_" +
                                std::to_string(fs::last_write_time(AUVTUNE_BINARY).time_since_epoch().count())));
-    const CliRun r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    // Another test process may be making it right now (it holds the directory's lock):
+    // wait for it, then resume (nothing left to run).
+    CliRun r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    for (int attempt = 0; attempt < 3000 && r.exit_code == 2 && r.output.find("is in use") != std::string::npos;
+         ++attempt) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    }
     reference_exit_ = r.exit_code;
     reference_output_ = new std::string(r.output);
   }

@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
-fs::path base_dir() { return fs::temp_directory_path() / ("auvtune_reproduce_test_" + std::to_string(getpid())); }
+const fs::path kScratch = auvtune::testing::scratch_dir("reproduce_test");
+fs::path base_dir() { return kScratch; }
 
 // One tiny reproduction shared by the tests of this file (run once).
 const std::string kTinyArgs = " --quick --budget 100 --horizon 3 --seeds 2 --threads 2 --quiet";

@@ -17,8 +17,10 @@ namespace {
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
+const std::filesystem::path kScratch = auvtune::testing::scratch_dir("tune_test");
+
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("auvtune_tune_test_" + std::to_string(getpid())) / name;
+  const auto dir = kScratch / name;
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -117,6 +119,16 @@ TEST(Tune, ANonFiniteObjectiveScoresThePenaltyAndIsCounted) {
   EXPECT_EQ(sim["indices"]["x"]["ITAE"], "inf");
 }
 
+TEST(Tune, EndsWithTheBestCostTheNamedGainsAndWhereItWrote) {
+  const auto dir = fresh_dir("ending");
+  const CliRun t = run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_NE(t.output.find("best cost "), std::string::npos) << t.output;
+  for (const auto& name : summary["parameter_names"]) EXPECT_NE(t.output.find(name.get<std::string>() + "="), std::string::npos) << name;
+  EXPECT_NE(t.output.find("wrote " + (dir / "summary.json").string() + ", trace.csv"), std::string::npos) << t.output;
+}
+
 TEST(Tune, AnExistingRunIsReplacedOnlyWithForce) {
   const auto dir = fresh_dir("existing");
   ASSERT_EQ(run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort).exit_code, 0);
@@ -149,6 +161,7 @@ TEST(Tune, RejectsBadInputWithExitCode2) {
       {"tune --tuner pso --budget 10 --bound lambda_x=3:1", "lambda_x"},
       {"tune --tuner pso --budget 10 --bound lambda_q=0:1", "lambda_q"},
       {"tune --tuner pso --budget 10 --controller xyz", "xyz"},
+      {"tune --tuner pso --budget 10 --scenario /nonexistent/s.toml", "/nonexistent/s.toml: the scenario file does not exist"},
   };
   for (const Case& c : cases) {
     const auto dir = fresh_dir("bad");
