@@ -10,6 +10,7 @@
 #include "experiments/json_numbers.hpp"
 #include "experiments/run_store.hpp"
 #include "experiments/tuning_run.hpp"
+#include "objectives/auv_objective.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
 
@@ -243,6 +244,21 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     write_failed(config, run, "unknown exception");
   }
   return false;
+}
+
+std::vector<std::string> objective_names(ControllerFamily family, const Scenario& scenario) {
+  return AuvObjective(family, scenario).names();
+}
+
+tuners::Bounds objective_bounds(ControllerFamily family, const Scenario& scenario) {
+  return AuvObjective(family, scenario).bounds();
+}
+
+std::vector<double> evaluate_objective(ControllerFamily family, const Scenario& scenario,
+                                       const std::vector<Eigen::VectorXd>& points, int threads) {
+  std::vector<double> values;
+  AuvObjective(family, scenario).evaluate_batch(points, &values, threads);
+  return values;
 }
 
 std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& run) {

@@ -13,7 +13,6 @@
 #include "support/atomic_file.hpp"
 #include "reports/compare_stats.hpp"
 #include "reports/gnuplot.hpp"
-#include "objectives/auv_objective.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
 
@@ -562,9 +561,8 @@ class ControllerReport {
     const RunRecord* best = nullptr;
     for (const RunRecord* r : tuners_[winner_].ok())
       if (!best || r->validated_mean < best->validated_mean) best = r;
-    const AuvObjective objective(family_, config_.scenario);
-    const std::vector<std::string> names = objective.names();
-    const tuners::Bounds b = objective.bounds();
+    const std::vector<std::string> names = objective_names(family_, config_.scenario);
+    const tuners::Bounds b = objective_bounds(family_, config_.scenario);
     Eigen::VectorXd theta(static_cast<Eigen::Index>(best->best_theta.size()));
     for (Eigen::Index i = 0; i < theta.size(); ++i) theta[i] = best->best_theta[static_cast<size_t>(i)];
     std::vector<Eigen::VectorXd> population{theta};
@@ -575,8 +573,7 @@ class ControllerReport {
         p[i] = theta[i] != 0 ? theta[i] * (1 + delta) : theta[i] + delta * (b.upper[i] - b.lower[i]);
         population.push_back(p);
       }
-    std::vector<double> values;
-    objective.evaluate_batch(population, &values, setup_.threads);
+    const std::vector<double> values = evaluate_objective(family_, config_.scenario, population, setup_.threads);
     const double c0 = values[0];
     slice_centre_ = c0;
     slice_theta_from_ = tuners_[winner_].name + " seed " + std::to_string(best->spec.seed);
