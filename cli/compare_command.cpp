@@ -153,7 +153,7 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
   } else {
     // One compare at a time per directory (support/dir_lock.hpp), then the rule for a
     // non-empty --out, read under the lock.
-    check_output_dir(config.out_dir, o.resume || o.report_only || o.force, false);  // a file in the way
+    check_output_dir(config.out_dir, true, false);  // only a file in the way: the contents are read under the lock
     if (mpi.rank() == 0) {
       std::filesystem::create_directories(config.out_dir);
       lock = std::make_unique<DirectoryLock>(config.out_dir, "compare");

@@ -379,6 +379,12 @@ TEST(CompareLock, ASecondCompareIntoTheSameOutIsKeptOut) {
   }
   EXPECT_FALSE(fs::exists(dir / "runs"));
   EXPECT_FALSE(fs::exists(dir / "wall/sessions.csv"));
+  // Also when the directory already has content: the lock is what is named.
+  { std::ofstream(dir / "notes.txt") << "mine"; }
+  const CliRun busy = run(small_compare(1, "", dir));
+  EXPECT_EQ(busy.exit_code, 2) << busy.output;
+  EXPECT_NE(busy.output.find("is in use by another compare"), std::string::npos) << busy.output;
+  fs::remove(dir / "notes.txt");
   const CliRun other = run("reproduce --quick --budget 5 --horizon 0.01 --seeds 1 --quiet --resume --out " + dir.string());
   EXPECT_EQ(other.exit_code, 2) << other.output;
   EXPECT_NE(other.output.find("in use"), std::string::npos) << other.output;
