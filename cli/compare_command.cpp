@@ -119,6 +119,7 @@ CompareConfig make_config(const CompareOptions& o, const CLI::App& cmd) {
   c.out_dir = o.out_dir;
   c.fail_run = o.fail_run;
   c.crash_run = o.crash_run;
+  c.accept_unkeyed_runs = o.report_only;
   return c;
 }
 

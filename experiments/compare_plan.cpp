@@ -117,6 +117,7 @@ void check_run_key(const CompareConfig& config, const RunSpec& run, const std::f
                    const nlohmann::json& j) {
   const nlohmann::json wanted = run_key_of(config, run);
   const std::string hint = " (use another --out)";
+  if (!j.contains("run_key") && config.accept_unkeyed_runs) return;
   if (!j.contains("run_key"))
     throw std::invalid_argument("run " + run.id() + " in " + file.string() +
                                 " has no run key (made by an older auvtune): it cannot be told apart from a run with "

@@ -38,6 +38,9 @@ struct CompareConfig {
   std::string scenario_file;           // as given (for the report)
   std::vector<std::string> overrides;  // --set, as given (for the report and workers)
   std::filesystem::path out_dir;
+  // --report-only runs nothing: it also reads runs made before runs carried a run key
+  // (a run with a different key is still refused).
+  bool accept_unkeyed_runs = false;
   // Test hooks (hidden options): the run "<controller>/<tuner>/<seed>" throws / aborts.
   std::string fail_run, crash_run;
 };

@@ -308,6 +308,20 @@ TEST(CompareResume, AnotherScenarioIsRefusedNamingTheField) {
     EXPECT_NE(r.output.find(field), std::string::npos) << extra << "\n" << r.output;
   }
   EXPECT_EQ(files_under(dir, "runs"), before) << "a refused --resume changes no run";
+  // A run from before run keys: --resume cannot tell it apart, --report-only reads it.
+  {
+    const fs::path file = dir / "runs/smc/pso/seed-1/summary.json";
+    auto j = nlohmann::json::parse(slurp(file));
+    j.erase("run_key");
+    j.erase("fingerprint");
+    std::ofstream(file) << j.dump(2) << "\n";
+    r = run(small_compare(2, "--resume", dir));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("has no run key"), std::string::npos) << r.output;
+    r = run(small_compare(2, "--report-only", dir));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ofstream(file) << before.at("runs/smc/pso/seed-1/summary.json");
+  }
   // The same settings with one more seed: the tournament grows by the new seed only.
   r = run(small_compare(3, "--resume", dir));
   ASSERT_EQ(r.exit_code, 0) << r.output;
