@@ -212,6 +212,13 @@ TEST(Scripts, BenchRefusesANonEmptyOutWithoutForce) {
   EXPECT_EQ(auvtune::read_file(dir / "summary.md"), "committed\n");
 }
 
+TEST(Scripts, RefreshReferenceNeedsToBeToldWhich) {
+  const CliRun r = auvtune::testing::run_shell("bash " + std::string(AUVTUNE_TEST_SOURCE_DIR) +
+                                               "/scripts/refresh_reference.sh nothing");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("refresh_reference.sh reproduction"), std::string::npos) << r.output;
+}
+
 // What --trace does with what it is given: a regular file is replaced whole, everything
 // else is written through and keeps its kind.
 class TraceTargets : public ::testing::Test {
