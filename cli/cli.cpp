@@ -1,5 +1,7 @@
 #include "cli/cli.hpp"
 
+#include <csignal>
+
 #include "closed_loop/scenario_file.hpp"
 #include "problems/problem.hpp"
 
@@ -44,6 +46,9 @@ ResolvedTarget resolve_target(const CLI::App& cmd, const TargetOptions& o) {
 }
 
 int run_cli(int argc, char** argv) {
+  // A file size limit (ulimit -f) makes write(2) fail with EFBIG, reported with the file's
+  // name like any other write error, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"auvtune: benchmark controller tuners on the AUV FSMC paper's closed loop"};
   app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION);
   app.require_subcommand(1);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "support/atomic_file.hpp"
+#include "support/parse_number.hpp"
 #include "cli/cli.hpp"
 #include "experiments/indices_io.hpp"
 #include "paper/paper_data.hpp"
@@ -19,40 +20,40 @@ struct SimulateOptions {
   TargetOptions target;
   std::string params;
   std::string trace_path;
-  int trace_every = 1;
+  std::string trace_every = "1";  // numbers parsed by support/parse_number.hpp
   bool json = false;
   bool gradient = false;
-  double gradient_boundary_layer = 0.0;
+  std::string gradient_boundary_layer = "0";
 };
 
-void print_table(const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
+void print_table(std::FILE* out, const std::string& controller, const ParsedParameters& p, const Indices<double>& r,
                  const Scenario& s) {
   const std::string column = table4_column(p.set_name);
-  std::printf("controller %s, parameters %s, scenario %s (h = %g s, T = %g s, %s)\n", controller.c_str(),
+  std::fprintf(out, "controller %s, parameters %s, scenario %s (h = %g s, T = %g s, %s)\n", controller.c_str(),
               p.set_name.empty() ? "(given)" : p.set_name.c_str(), s.name.c_str(), s.step_s, s.horizon_s,
               s.mode == ControllerMode::kSampled ? "sampled" : "continuous");
   const bool with_paper = !column.empty();
   if (with_paper)
-    std::printf("%-5s %-4s %12s %12s %9s\n", "chan", "idx", "ours", "paper", "dev");
+    std::fprintf(out, "%-5s %-4s %12s %12s %9s\n", "chan", "idx", "ours", "paper", "dev");
   else
-    std::printf("%-5s %-4s %12s\n", "chan", "idx", "ours");
+    std::fprintf(out, "%-5s %-4s %12s\n", "chan", "idx", "ours");
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 5; ++i) {
       const double ours = index_value(r.channel[c], i);
-      std::printf("%-5s %-4s %12.4f", channel_name(c), kIndexNames[i], ours);
+      std::fprintf(out, "%-5s %-4s %12.4f", channel_name(c), kIndexNames[i], ours);
       if (with_paper) {
         const auto theirs = paper_table4(column, kIndexNames[i], c);
-        if (theirs) std::printf(" %12.4f %+8.1f%%", *theirs, 100.0 * (ours - *theirs) / *theirs);
+        if (theirs) std::fprintf(out, " %12.4f %+8.1f%%", *theirs, 100.0 * (ours - *theirs) / *theirs);
       }
-      std::printf("\n");
+      std::fprintf(out, "\n");
     }
-  std::printf("objective (ITAE x+y+psi) %.6f", r.objective);
+  std::fprintf(out, "objective (ITAE x+y+psi) %.6f", r.objective);
   if (with_paper) {
     double sum = 0;
     for (int c = 0; c < 3; ++c) sum += paper_table4(column, "ITAE", c).value_or(0.0);
-    std::printf("   paper %.4f", sum);
+    std::fprintf(out, "   paper %.4f", sum);
   }
-  std::printf("\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
+  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
               r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
 }
 
@@ -65,8 +66,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--params", opt->params,
                   "a named set (paper-smc, paper-smc-pso, paper-sta-pso; centre = the middle of the box), v1,v2,... or a JSON file")
       ->required();
-  cmd->add_option("--trace", opt->trace_path, "write the trace (CSV) to this file");
-  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step")->check(CLI::PositiveNumber);
+  cmd->add_option("--trace", opt->trace_path,
+                  "write the trace (CSV) to this file ('-': to stdout, the table then goes to stderr)");
+  cmd->add_option("--trace-every", opt->trace_every, "trace every n-th step (>= 1)")->capture_default_str();
   cmd->add_flag("--json", opt->json, "print one JSON object");
   cmd->add_flag("--gradient", opt->gradient,
                 "also print dO/dtheta by autodiff (ceres::Jet) through the rollout");
@@ -74,14 +76,20 @@ void add_simulate_command(CLI::App& app) {
                   "phi of the smoothed law the gradient is taken of (0 = the exact law)")
       ->capture_default_str();
   cmd->callback([opt, cmd] {
+    const int trace_every = static_cast<int>(parse_integer("--trace-every", opt->trace_every, 1));
+    const double gradient_boundary_layer =
+        parse_real("--gradient-boundary-layer", opt->gradient_boundary_layer, Sign::kNonNegative);
+    const bool trace_to_stdout = opt->trace_path == "-";
+    if (trace_to_stdout && opt->json) throw std::invalid_argument("--trace - and --json both write to stdout");
     const ResolvedTarget target = resolve_target(*cmd, opt->target);
     const ControllerFamily family = target.family;
     const Scenario& scenario = target.scenario;
     const ParsedParameters p = parse_parameters(family, scenario, opt->params);
     Trace trace;
     const Indices<double> r =
-        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, opt->trace_every);
-    if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
+        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, trace_every);
+    if (trace_to_stdout) std::cout << trace_to_csv(trace) << std::flush;
+    else if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
     if (opt->json) {
       nlohmann::json j;
       j["controller"] = family_name(family);
@@ -93,16 +101,17 @@ void add_simulate_command(CLI::App& app) {
       j.update(indices_to_json(r));
       if (opt->gradient) {
         Scenario smoothed = scenario;
-        smoothed.boundary_layer = opt->gradient_boundary_layer;
+        smoothed.boundary_layer = gradient_boundary_layer;
         Eigen::VectorXd g;
         const double value = objective_gradient(family, smoothed, p.theta, &g);
         j["gradient"] = std::vector<double>(g.data(), g.data() + g.size());
-        j["gradient_boundary_layer"] = opt->gradient_boundary_layer;
+        j["gradient_boundary_layer"] = gradient_boundary_layer;
         j["gradient_objective"] = value;  // O of the (possibly smoothed) law the gradient belongs to
       }
+      nonfinite_as_text(&j);
       std::cout << j.dump() << std::endl;
     } else {
-      print_table(family_name(family), p, r, scenario);
+      print_table(trace_to_stdout ? stderr : stdout, family_name(family), p, r, scenario);
     }
   });
 }

@@ -3,7 +3,10 @@
 #include <memory>
 
 #include "cli/cli.hpp"
+#include "support/atomic_file.hpp"
 #include "support/format.hpp"
+#include "support/output_dir.hpp"
+#include "support/parse_number.hpp"
 #include "experiments/progress_line.hpp"
 #include "experiments/tuning_run.hpp"
 #include "closed_loop/scenario_file.hpp"
@@ -15,18 +18,36 @@ namespace {
 struct TuneOptions {
   TargetOptions target;
   std::string tuner = "pso";
-  int budget = 5000;
-  std::uint64_t seed = 1;
-  int threads = 2;
+  // Numbers as given, parsed by support/parse_number.hpp (never by CLI11, which wraps).
+  std::string budget = "5000";
+  std::string seed = "1";
+  std::string threads = "2";
   std::string out_dir;
   bool json = false;
   bool quiet = false;
   bool list = false;
-  double gradient_boundary_layer = 0.0;
+  bool force = false;
+  std::string gradient_boundary_layer = "0";
   std::vector<std::string> bounds;
   std::vector<double> x0;
   std::vector<std::string> tuner_options;
 };
+
+// --out of tune: a missing or empty directory, or (with --force) one that holds only the
+// files a run writes. Anything else is refused before the run (exit 2).
+void check_run_output(const std::filesystem::path& dir, bool force) {
+  check_output_dir(dir, false, force);
+  if (!force) return;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == "summary.json" || name == "trace.csv" || name == "best_so_far.csv" || name == "failed.json" ||
+        is_bookkeeping_entry(name))
+      continue;
+    throw std::invalid_argument("--force: --out '" + dir.string() + "' holds '" + name +
+                                "', which is not part of a tuning run; refusing to replace that directory");
+  }
+}
 
 }  // namespace
 
@@ -38,7 +59,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--budget", opt->budget, "objective evaluations (rollouts)")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of every random choice")->capture_default_str();
   cmd->add_option("--threads", opt->threads, "threads for population evaluation")->capture_default_str();
-  cmd->add_option("--out", opt->out_dir, "write summary.json and trace.csv into this directory");
+  cmd->add_option("--out", opt->out_dir,
+                  "write summary.json and trace.csv into this directory (an existing run there needs --force)");
+  cmd->add_flag("--force", opt->force, "replace the run already in --out");
   cmd->add_option("--opt", opt->tuner_options,
                   "a setting of the tuner: key=value (repeatable; an unknown key is an error naming the known ones)");
   cmd->add_option("--bound", opt->bounds, "override a parameter's bounds: name=lo:hi (repeatable)");
@@ -65,29 +88,36 @@ void add_tune_command(CLI::App& app) {
     r.problem = target.problem;
     r.instance = target.instance;
     r.tuner = opt->tuner;
-    r.budget = opt->budget;
-    r.seed = opt->seed;
-    r.threads = opt->threads;
-    r.gradient_boundary_layer = opt->gradient_boundary_layer;
+    r.budget = static_cast<int>(parse_integer("--budget", opt->budget, 1));
+    r.seed = parse_seed("--seed", opt->seed);
+    r.threads = static_cast<int>(parse_integer("--threads", opt->threads, 1, 1024));
+    r.gradient_boundary_layer =
+        parse_real("--gradient-boundary-layer", opt->gradient_boundary_layer, Sign::kNonNegative);
     r.x0 = opt->x0;
     for (const auto& b : opt->bounds) r.bounds.push_back(parse_bound_override(b));
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
-    if (r.budget <= 0) throw std::invalid_argument("--budget must be > 0, got " + std::to_string(r.budget));
-    if (r.threads < 1) throw std::invalid_argument("--threads must be >= 1, got " + std::to_string(r.threads));
+    if (!opt->out_dir.empty()) check_run_output(opt->out_dir, opt->force);
     const ProgressLine progress(family_name(r.family) + " " + r.tuner, opt->quiet);
     const tuners::Summary s = run_tuning(r, progress.callback());
-    if (!opt->out_dir.empty()) write_tuning_outputs(opt->out_dir, s, r);
-    if (opt->json)
+    if (!opt->out_dir.empty()) {  // the whole directory at once: the new run, or the old one
+      StagedDirectory staged(opt->out_dir);
+      write_tuning_outputs(staged.path(), s, r);
+      staged.commit();
+    }
+    if (opt->json) {
       std::cout << summary_to_json(s, r).dump(2) << std::endl;
-    else if (!opt->quiet)
-      std::cout << s.BriefReport() << std::endl;
+      if (!opt->out_dir.empty())
+        std::cerr << "wrote " << (std::filesystem::path(opt->out_dir) / "summary.json").string() << ", trace.csv\n";
+    }
+    if (!opt->json && !opt->quiet) std::cout << s.BriefReport() << std::endl;
     if (!opt->json) {  // what was found and where it went, also with --quiet
       const ParameterSpec spec = parameter_spec(r.family, r.scenario);
       std::cout << "best cost " << format_double(s.best_cost) << " at";
       for (Eigen::Index i = 0; i < s.best_theta.size(); ++i)
         std::cout << ' ' << spec.names[static_cast<std::size_t>(i)] << '=' << format_double(s.best_theta[i]);
       std::cout << '\n';
-      if (!opt->out_dir.empty()) std::cout << "wrote " << opt->out_dir << "/summary.json, trace.csv\n";
+      if (!opt->out_dir.empty())
+        std::cout << "wrote " << (std::filesystem::path(opt->out_dir) / "summary.json").string() << ", trace.csv\n";
     }
   });
 }

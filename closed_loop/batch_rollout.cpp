@@ -56,6 +56,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
     for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
     family->simulate_lanes(scenario, theta, c.count, c.width, &out[c.begin]);
   });
+  for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does
   return out;
 }
 

@@ -8,7 +8,10 @@
 
 #include "support/atomic_file.hpp"
 #include "support/csv.hpp"
+#include "experiments/json_numbers.hpp"
+#include "experiments/run_store.hpp"
 #include "experiments/tuning_run.hpp"
+#include "objectives/auv_objective.hpp"
 #include "tuners/trace.hpp"
 #include "tuners/tuner_registry.hpp"
 
@@ -40,8 +43,6 @@ std::vector<RunSpec> plan_runs(const CompareConfig& config) {
   return out;
 }
 
-namespace {
-
 TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   TuningRequest r;
   r.family = run.family;
@@ -53,6 +54,8 @@ TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   r.validate = true;
   return r;
 }
+
+namespace {
 
 // eval,wall_time_s,value,best_so_far at each improvement of best-so-far and at the last row.
 std::string best_so_far_csv(const std::vector<int>& eval, const std::vector<double>& time_s,
@@ -84,29 +87,96 @@ void read_progress(const std::filesystem::path& path, RunRecord* r) {
 
 }  // namespace
 
-RunState run_state(const CompareConfig& config, const RunSpec& run) {
+nlohmann::json run_key_of(const CompareConfig& config, const RunSpec& run) { return run_key(request_of(config, run)); }
+
+namespace {
+
+// Throws std::invalid_argument unless `j` (a summary.json or failed.json) was made with
+// the run key this compare asks for.
+void check_run_key(const CompareConfig& config, const RunSpec& run, const std::filesystem::path& file,
+                   const nlohmann::json& j) {
+  const nlohmann::json wanted = run_key_of(config, run);
+  const std::string hint = " (use another --out)";
+  if (!j.contains("run_key") && config.accept_unkeyed_runs) return;
+  if (!j.contains("run_key"))
+    throw std::invalid_argument("run " + run.id() + " in " + file.string() +
+                                " has no run key (made by an older auvtune): it cannot be told apart from a run with "
+                                "other settings" + hint);
+  if (j.value("fingerprint", std::string()) == fingerprint(wanted) && j["run_key"] == wanted) return;
+  std::string diff = first_difference(j["run_key"], wanted);
+  if (diff.empty()) diff = "fingerprint: " + j.value("fingerprint", std::string()) + " on disk, " + fingerprint(wanted) + " now";
+  throw std::invalid_argument("run " + run.id() + " in " + file.string() + " was made with other settings: " + diff +
+                              hint);
+}
+
+}  // namespace
+
+namespace {
+
+// The file parsed, or std::nullopt with *why set if it is not valid JSON.
+std::optional<nlohmann::json> parse_run_file(const std::filesystem::path& file, std::string* why) {
+  try {
+    return nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    if (why) *why = file.string() + " is corrupt (" + e.what() + ")";
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+RunState run_state(const CompareConfig& config, const RunSpec& run, std::string* unreadable) {
   const std::filesystem::path dir = run_dir(config, run);
   if (std::filesystem::exists(dir / "summary.json")) {
-    const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
-    auto mismatch = [&](const std::string& what, const std::string& have, const std::string& want) {
-      throw std::invalid_argument("run " + run.id() + " in " + dir.string() + " was made with " + what + " " + have +
-                                  ", this compare asks for " + want +
-                                  " (use another --out, or delete that run directory)");
-    };
-    if (j.value("budget", 0) != config.budget)
-      mismatch("budget", std::to_string(j.value("budget", 0)), std::to_string(config.budget));
-    if (j.value("seed", 0) != run.seed) mismatch("seed", std::to_string(j.value("seed", 0)), std::to_string(run.seed));
-    if (j.value("step_s", 0.0) != config.scenario.step_s)
-      mismatch("step", tuners::format_double(j.value("step_s", 0.0)), tuners::format_double(config.scenario.step_s));
-    if (j.value("horizon_s", 0.0) != config.scenario.horizon_s)
-      mismatch("horizon", tuners::format_double(j.value("horizon_s", 0.0)),
-               tuners::format_double(config.scenario.horizon_s));
-    if (j.value("scenario", std::string()) != config.scenario.name)
-      mismatch("scenario", j.value("scenario", std::string()), config.scenario.name);
+    const std::optional<nlohmann::json> j = parse_run_file(dir / "summary.json", unreadable);
+    if (!j) return RunState::kPending;  // done again
+    check_run_key(config, run, dir / "summary.json", *j);
     return RunState::kFinished;
   }
-  if (std::filesystem::exists(dir / "failed.json")) return RunState::kFailed;
+  if (std::filesystem::exists(dir / "failed.json")) {
+    const std::optional<nlohmann::json> j = parse_run_file(dir / "failed.json", unreadable);
+    if (!j) return RunState::kPending;
+    if (j->contains("run_key")) check_run_key(config, run, dir / "failed.json", *j);
+    return RunState::kFailed;
+  }
   return RunState::kPending;
+}
+
+std::filesystem::path tournament_file(const CompareConfig& config) { return config.out_dir / "compare.json"; }
+
+nlohmann::json tournament_key(const CompareConfig& config) {
+  nlohmann::json j;
+  j["format"] = kRunFormat;
+  j["code_version"] = project_version();
+  j["budget"] = config.budget;
+  j["scenario"] = scenario_to_json(config.scenario);
+  return j;
+}
+
+void check_tournament(const CompareConfig& config) {
+  const std::filesystem::path file = tournament_file(config);
+  if (!std::filesystem::exists(file)) return;
+  const nlohmann::json j = nlohmann::json::parse(read_file(file));
+  const nlohmann::json wanted = tournament_key(config);
+  if (j.contains("key") && j["key"] == wanted) return;
+  const std::string diff = j.contains("key") ? first_difference(j["key"], wanted) : "key: (absent) on disk";
+  throw std::invalid_argument("--out " + config.out_dir.string() + " holds a tournament made with other settings (" +
+                              file.string() + "): " + diff +
+                              " (use another --out)");
+}
+
+void write_tournament(const CompareConfig& config) {
+  nlohmann::json j;
+  j["key"] = tournament_key(config);
+  j["fingerprint"] = fingerprint(j["key"]);
+  std::vector<std::string> controllers;
+  for (ControllerFamily f : config.controllers) controllers.push_back(family_name(f));
+  j["controllers"] = controllers;
+  j["tuners"] = config.tuners;
+  j["seeds"] = config.seeds;
+  j["scenario_file"] = config.scenario_file;
+  j["overrides"] = config.overrides;
+  write_file_atomically(tournament_file(config), j.dump(2) + "\n");
 }
 
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message) {
@@ -116,15 +186,23 @@ void write_failed(const CompareConfig& config, const RunSpec& run, const std::st
   j["seed"] = run.seed;
   j["budget"] = config.budget;
   j["message"] = message;
-  write_file_atomically(run_dir(config, run) / "failed.json", j.dump(2) + "\n");
+  j["run_key"] = run_key_of(config, run);
+  j["fingerprint"] = fingerprint(j["run_key"]);
+  // The run directory becomes exactly {failed.json}: nothing of an earlier attempt stays.
+  StagedDirectory staged(run_dir(config, run));
+  write_file_atomically(staged.path() / "failed.json", j.dump(2) + "\n");
+  staged.commit();
 }
 
-bool execute_run(const CompareConfig& config, const RunSpec& run) {
+bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint) {
   if (!config.crash_run.empty() && config.crash_run == run.id()) std::abort();  // test hook
   try {
     if (!config.fail_run.empty() && config.fail_run == run.id())
       throw std::runtime_error("injected failure (--fail-run " + run.id() + ")");
     const TuningRequest request = request_of(config, run);
+    if (!expected_fingerprint.empty() && fingerprint(run_key(request)) != expected_fingerprint)
+      throw std::logic_error("the worker's run key differs from the one its parent planned (" +
+                             fingerprint(run_key(request)) + " vs " + expected_fingerprint + ")");
     const tuners::Summary s = run_tuning(request);
     std::vector<int> eval;
     std::vector<double> time_s, value, best;
@@ -134,9 +212,12 @@ bool execute_run(const CompareConfig& config, const RunSpec& run) {
       value.push_back(row.value);
       best.push_back(row.best_so_far);
     }
-    const std::filesystem::path dir = run_dir(config, run);
-    write_file_atomically(dir / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
-    write_tuning_outputs(dir, s, request);  // trace.csv, then summary.json (the "finished" mark)
+    // The whole run directory at once (summary.json, trace.csv, best_so_far.csv), replacing
+    // an earlier failed attempt: never a new trace.csv beside an old summary.json.
+    StagedDirectory staged(run_dir(config, run));
+    write_file_atomically(staged.path() / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
+    write_tuning_outputs(staged.path(), s, request);
+    staged.commit();
     return true;
   } catch (const std::exception& e) {
     write_failed(config, run, e.what());
@@ -144,6 +225,21 @@ bool execute_run(const CompareConfig& config, const RunSpec& run) {
     write_failed(config, run, "unknown exception");
   }
   return false;
+}
+
+std::vector<std::string> objective_names(ControllerFamily family, const Scenario& scenario) {
+  return AuvObjective(family, scenario).names();
+}
+
+tuners::Bounds objective_bounds(ControllerFamily family, const Scenario& scenario) {
+  return AuvObjective(family, scenario).bounds();
+}
+
+std::vector<double> evaluate_objective(ControllerFamily family, const Scenario& scenario,
+                                       const std::vector<Eigen::VectorXd>& points, int threads) {
+  std::vector<double> values;
+  AuvObjective(family, scenario).evaluate_batch(points, &values, threads);
+  return values;
 }
 
 std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& run) {
@@ -159,14 +255,14 @@ std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& ru
     return r;
   }
   const nlohmann::json j = nlohmann::json::parse(read_file(dir / "summary.json"));
-  r.found_cost = j.at("best_cost").get<double>();
+  r.found_cost = number_of(j.at("best_cost"));
   r.evaluations_used = j.at("evaluations_used").get<int>();
-  r.wall_time_s = j.at("wall_time_s").get<double>();
-  r.best_theta = j.at("best_theta").get<std::vector<double>>();
+  r.wall_time_s = number_of(j.at("wall_time_s"));
+  for (const nlohmann::json& x : j.at("best_theta")) r.best_theta.push_back(number_of(x));
   r.message = j.value("termination_reason", std::string());
   if (j.contains("validated")) {
-    r.validated_mean = j["validated"].at("mean").get<double>();
-    r.validated_stddev = j["validated"].at("stddev").get<double>();
+    r.validated_mean = number_of(j["validated"].at("mean"));
+    r.validated_stddev = number_of(j["validated"].at("stddev"));
   } else {
     r.validated_mean = r.found_cost;
   }

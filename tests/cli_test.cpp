@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli_runner.hpp"
+#include "support/atomic_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -17,8 +19,10 @@ namespace {
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
+const std::filesystem::path kScratch = auvtune::testing::scratch_dir("cli_test");
+
 std::filesystem::path temp_file(const std::string& name, const std::string& contents) {
-  const auto dir = std::filesystem::temp_directory_path() / ("auvtune_cli_test_" + std::to_string(getpid()));
+  const auto dir = kScratch;
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << contents;
@@ -98,8 +102,89 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"WrongLength", "simulate --controller smc --params 1,2,3", "got 3"},
         BadInput{"NonFiniteParameter", "simulate --controller smc --params 3,3,2,5,inf,3", "k_y"},
         BadInput{"NotANumber", "simulate --controller smc --params 3,3,2,5,x,3", "'x'"},
-        BadInput{"MissingScenarioFile", kSmc + "--scenario /nonexistent/s.toml", "/nonexistent/s.toml"}),
+        BadInput{"MissingScenarioFile", kSmc + "--scenario /nonexistent/s.toml", "/nonexistent/s.toml: the scenario file does not exist"},
+        BadInput{"ParamsIsADirectory", "simulate --controller smc --params /tmp", "'/tmp' is a directory, not a parameter file"},
+        BadInput{"MissingParamsFile", "simulate --controller smc --params /nonexistent/p.json", "'/nonexistent/p.json' does not exist"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// Every number is checked where it enters: no bad value becomes a default, wraps or
+// saturates. Each case is cheap should it ever run (tiny budget and horizon).
+const std::string kTinyCompare = "compare --controllers smc --tuners random_search --seeds 1 --budget 5 --set horizon=0.01 ";
+const std::string kTinyTune = "tune --controller smc --tuner random_search --budget 5 --set horizon=0.01 --quiet ";
+const std::string kTinyReproduce = "reproduce --quick --budget 5 --horizon 0.01 --seeds 1 --quiet ";
+
+class EveryCommandRejects : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(EveryCommandRejects, WithExitCode2NamingOptionAndValue) {
+  const BadInput& c = GetParam();
+  const CliRun r = run(c.args);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(c.must_mention), std::string::npos) << "output was: " << r.output;
+  EXPECT_LT(r.output.size(), 400u) << r.output;  // one line, no 300-digit bound
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadNumbersAndLists, EveryCommandRejects,
+    ::testing::Values(
+        BadInput{"CompareNegativeBudget", "compare --controllers smc --tuners random_search --seeds 1 --set horizon=0.01 --budget -2", "--budget: expected an integer >= 1, got '-2'"},
+        BadInput{"CompareNegativeSeeds", "compare --controllers smc --tuners random_search --budget 5 --set horizon=0.01 --seeds -5", "--seeds: expected an integer >= 1, got '-5'"},
+        BadInput{"CompareNanHorizon", "compare --controllers smc --tuners random_search --seeds 1 --budget 5 --horizon nan",
+                 "--horizon: expected a finite number > 0, got 'nan'"},
+        BadInput{"CompareZeroThreads", kTinyCompare + "--threads 0", "--threads: expected an integer in [1, 1024], got '0'"},
+        BadInput{"CompareDuplicateTuner", "compare --controllers smc --tuners pso,pso --seeds 1 --budget 5 --set horizon=0.01",
+                 "--tuners: 'pso' is listed twice"},
+        BadInput{"CompareOnlyCommas", "compare --controllers smc --tuners ,,, --seeds 1 --budget 5 --set horizon=0.01",
+                 "--tuners: empty entry in ',,,'"},
+        BadInput{"CompareEmptyEntry", "compare --controllers smc, --tuners random_search --seeds 1 --budget 5",
+                 "--controllers: empty entry in 'smc,'"},
+        BadInput{"CompareEmptyTunerList", "compare --controllers smc --tuners '' --seeds 1 --budget 5",
+                 "--tuners: empty list"},
+        BadInput{"CompareDuplicateController", "compare --controllers sta,sta --tuners random_search --seeds 1 --budget 5",
+                 "--controllers: 'sta' is listed twice"},
+        BadInput{"CompareHorizonTwice", kTinyCompare + "--quick --horizon 2", "give it once"},
+        BadInput{"ReproduceNegativeBudget", "reproduce --quick --horizon 0.01 --seeds 1 --quiet --budget -1",
+                 "--budget: expected an integer >= 1, got '-1'"},
+        BadInput{"ReproduceNegativeHorizon", "reproduce --quick --budget 5 --seeds 1 --quiet --horizon -1",
+                 "--horizon: expected a finite number > 0, got '-1'"},
+        BadInput{"ReproduceNanHorizon", "reproduce --quick --budget 5 --seeds 1 --quiet --horizon nan", "got 'nan'"},
+        BadInput{"ReproduceNegativeSeed", kTinyReproduce + "--seed -1", "--seed: expected an integer in [0, 2^64), got '-1'"},
+        BadInput{"ReproduceZeroTraceEvery", kTinyReproduce + "--trace-every 0", "--trace-every: expected an integer >= 1, got '0'"},
+        BadInput{"ReproduceHorizonTwice", kTinyReproduce + "--set horizon=3", "give it once"},
+        BadInput{"TuneNegativeSeed", kTinyTune + "--seed -1", "--seed: expected an integer in [0, 2^64), got '-1'"},
+        BadInput{"TuneSeedTooLarge", kTinyTune + "--seed 18446744073709551616", "got '18446744073709551616'"},
+        BadInput{"TuneSeedWithSign", kTinyTune + "--seed +3", "got '+3'"},
+        BadInput{"TuneFractionalBudget", "tune --controller smc --tuner random_search --set horizon=0.01 --budget 1e3",
+                 "--budget: expected an integer >= 1, got '1e3'"},
+        BadInput{"TuneNegativeBoundaryLayer", kTinyTune + "--gradient-boundary-layer -1",
+                 "--gradient-boundary-layer: expected a finite number >= 0, got '-1'"},
+        BadInput{"TuneNanBoundaryLayer", kTinyTune + "--gradient-boundary-layer nan", "got 'nan'"},
+        BadInput{"TuneInfBoundaryLayer", kTinyTune + "--gradient-boundary-layer inf", "got 'inf'"},
+        BadInput{"SimulateNanBoundaryLayer", kSmc + "--gradient --gradient-boundary-layer nan",
+                 "--gradient-boundary-layer: expected a finite number >= 0, got 'nan'"},
+        BadInput{"SimulateZeroTraceEvery", kSmc + "--trace-every 0", "--trace-every: expected an integer >= 1, got '0'"},
+        BadInput{"ScenarioIsADirectory", kSmc + "--scenario /tmp", "/tmp: is a directory, not a scenario file"},
+        BadInput{"ScenarioMissing", kSmc + "--scenario /nonexistent/s.toml", "the scenario file does not exist"},
+        BadInput{"ZeroStepRollout", kSmc + "--set step=1e10 --set horizon=1", "shorter than one step"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Numbers, TheLargestSeedIsTakenExactly) {
+  const auto dir = temp_file("x", "").parent_path() / "largest_seed";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run(kTinyTune + "--seed 18446744073709551615 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(auvtune::read_file(dir / "summary.json"));
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+}
+
+TEST(Numbers, AnExplicitHorizonBeatsQuick) {
+  const auto dir = temp_file("x", "").parent_path() / "quick_horizon";
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("compare --quick --controllers smc --tuners random_search --seeds 1 --budget 5 --set horizon=0.5 "
+                       "--quiet --no-plots --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(auvtune::read_file(dir / "runs/smc/random_search/seed-1/summary.json"));
+  EXPECT_EQ(j["horizon_s"].get<double>(), 0.5);
+}
 
 TEST(Simulate, RejectsMalformedAndUnknownKeysInScenarioFiles) {
   const auto bad_syntax = temp_file("bad.toml", "[simulation\nstep = 0.001\n");
@@ -116,6 +201,98 @@ TEST(Simulate, RejectsMalformedAndUnknownKeysInScenarioFiles) {
   r = run(kSmc + "--scenario " + wrong_type.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("simulation.step"), std::string::npos) << r.output;
+}
+
+TEST(Scripts, BenchRefusesANonEmptyOutWithoutForce) {
+  const auto dir = temp_file("x", "").parent_path() / "bench";
+  auvtune::write_file_atomically(dir / "summary.md", "committed\n");
+  const CliRun r = auvtune::testing::run_shell("bash " + std::string(AUVTUNE_TEST_SOURCE_DIR) +
+                                               "/scripts/bench.sh --no-build --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(auvtune::read_file(dir / "summary.md"), "committed\n");
+}
+
+TEST(Scripts, RefreshReferenceNeedsToBeToldWhich) {
+  const CliRun r = auvtune::testing::run_shell("bash " + std::string(AUVTUNE_TEST_SOURCE_DIR) +
+                                               "/scripts/refresh_reference.sh nothing");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("refresh_reference.sh reproduction"), std::string::npos) << r.output;
+}
+
+// What --trace does with what it is given: a regular file is replaced whole, everything
+// else is written through and keeps its kind.
+class TraceTargets : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_file("x", "").parent_path() / "targets";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  std::filesystem::path dir_;
+  const std::string half_second_ = kSmc + "--set horizon=0.5 ";
+};
+
+int lines_of(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST_F(TraceTargets, ADeviceIsWrittenThroughAndItsErrorNamed) {
+  // A private copy of /dev/full when allowed (root), else /dev/full itself.
+  std::filesystem::path full = dir_ / "full";
+  if (auvtune::testing::run_shell("mknod " + full.string() + " c 1 7").exit_code != 0) full = "/dev/full";
+  const CliRun r = run(half_second_ + "--trace " + full.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + full.string() + ": No space left on device"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_character_file(full)) << full << " was replaced";
+}
+
+TEST_F(TraceTargets, AFifoIsWrittenThrough) {
+  const auto fifo = dir_ / "fifo", copy = dir_ / "copy.csv";
+  ASSERT_EQ(auvtune::testing::run_shell("mkfifo " + fifo.string()).exit_code, 0);
+  const CliRun r = auvtune::testing::run_shell("cat " + fifo.string() + " > " + copy.string() + " & " + AUVTUNE_BINARY +
+                                               " " + half_second_ + "--trace " + fifo.string() + "; s=$?; wait; exit $s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_EQ(lines_of(auvtune::read_file(copy)), 1 + 501);
+}
+
+TEST_F(TraceTargets, ASymlinkStaysALinkToTheNewTrace) {
+  const auto target = dir_ / "target.csv", link = dir_ / "link.csv", dangling = dir_ / "dangling.csv";
+  auvtune::write_file_atomically(target, "old\n");
+  std::filesystem::create_symlink("target.csv", link);
+  std::filesystem::create_symlink("made.csv", dangling);
+  ASSERT_EQ(run(half_second_ + "--trace " + link.string()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(lines_of(auvtune::read_file(target)), 1 + 501);
+  ASSERT_EQ(run(half_second_ + "--trace " + dangling.string()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(dangling));
+  EXPECT_EQ(lines_of(auvtune::read_file(dir_ / "made.csv")), 1 + 501);
+}
+
+TEST_F(TraceTargets, AFailedWriteSaysWhyAndLeavesNothingBehind) {
+  const auto file = dir_ / "big.csv";
+  auvtune::write_file_atomically(file, "old\n");
+  // 40 s at every step is megabytes; the limit is 20 KiB.
+  const CliRun r = auvtune::testing::run_shell("(ulimit -f 20; " + std::string(AUVTUNE_BINARY) + " " + kSmc +
+                                               "--trace " + file.string() + ")");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + file.string() + ": File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(auvtune::read_file(file), "old\n");
+  for (const auto& e : std::filesystem::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST_F(TraceTargets, DashIsStdout) {
+  std::string command = "(";
+  command += AUVTUNE_BINARY;
+  command += " " + half_second_ + "--trace - 2>/dev/null)";
+  const CliRun r = auvtune::testing::run_shell(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("t_s,x_m,", 0), 0u) << r.output.substr(0, 200);
+  EXPECT_EQ(lines_of(r.output), 1 + 501);
+  EXPECT_FALSE(std::filesystem::exists("-"));
+  const CliRun both = run(half_second_ + "--trace - --json");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("stdout"), std::string::npos) << both.output;
 }
 
 TEST(Simulate, FailedRunLeavesNoTraceFile) {

@@ -15,9 +15,12 @@
 #include <string>
 #include <sys/wait.h>
 #include <thread>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include "reports/compare_stats.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace {
 
@@ -39,8 +42,10 @@ CliRun run_shell(const std::string& cmd) {
 
 CliRun run(const std::string& args) { return run_shell(std::string(AUVTUNE_BINARY) + " " + args); }
 
+const fs::path kScratch = auvtune::testing::scratch_dir("compare_test");
+
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("auvtune_compare_test_" + std::to_string(getpid())) / name;
+  const fs::path dir = kScratch / name;
   fs::remove_all(dir);
   return dir;
 }
@@ -89,14 +94,21 @@ void expect_same_tables(const fs::path& a, const fs::path& b) {
 
 // The uninterrupted reference, made once per build of the binary: ctest runs every test
 // in its own process, so the directory is keyed on the binary's modification time and
-// shared (made with --resume, so concurrent tests at most compute the same runs twice).
+// shared (made with --resume; a test process that finds it locked by another waits).
 class Compare : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     reference_ = new fs::path(fs::temp_directory_path() /
                               ("auvtune_compare_test_reference_" +
                                std::to_string(fs::last_write_time(AUVTUNE_BINARY).time_since_epoch().count())));
-    const CliRun r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    // Another test process may be making it right now (it holds the directory's lock):
+    // wait for it, then resume (nothing left to run).
+    CliRun r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    for (int attempt = 0; attempt < 3000 && r.exit_code == 2 && r.output.find("is in use") != std::string::npos;
+         ++attempt) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      r = run("compare" + kTiny + "--resume --out " + reference_->string());
+    }
     reference_exit_ = r.exit_code;
     reference_output_ = new std::string(r.output);
   }
@@ -208,12 +220,14 @@ TEST_F(Compare, KilledHalfWayThenResumedGivesIdenticalTables) {
   expect_same_tables(*reference_, dir);
 }
 
-TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedAndTheOthersFinish) {
+TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedTheOthersFinishAndResumeRetriesThem) {
   const fs::path dir = fresh_dir("failures");
-  const CliRun r = run("compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
-                       "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA "
-                       "--fail-run smc/pso/2 --crash-run sta/random_search/1 --out " + dir.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string base = "compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
+                           "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA ";
+  const CliRun r = run(base + "--fail-run smc/pso/2 --crash-run sta/random_search/1 --out " + dir.string());
+  // The report is written, and the exit code says that runs failed, and how many.
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("2 of 10 runs failed"), std::string::npos) << r.output;
   const fs::path thrown = dir / "runs/smc/pso/seed-2/failed.json";
   const fs::path crashed = dir / "runs/sta/random_search/seed-1/failed.json";
   ASSERT_TRUE(fs::exists(thrown));
@@ -227,13 +241,201 @@ TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedAndTheOthersFinish) {
   const std::string md = slurp(dir / "compare.md");
   EXPECT_NE(md.find("## Failed runs"), std::string::npos);
   EXPECT_NE(md.find("smc/pso/2"), std::string::npos);
-  // --resume keeps failed runs recorded (it does not retry them) and changes nothing.
-  const auto before = files_under(dir, "tables");
-  const CliRun again = run("compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "
-                           "--controllers smc,sta --tuners pso,random_search,nlopt:LN_BOBYQA --resume --out " +
-                           dir.string());
+  // --resume tries the failed runs again (and only them): one fails again.
+  const auto finished_before = files_under(dir / "runs" / "smc" / "nlopt_LN_BOBYQA", "seed-1");
+  CliRun again = run(base + "--fail-run smc/pso/2 --resume --out " + dir.string());
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_NE(again.output.find("1 of 10 runs failed"), std::string::npos) << again.output;
+  EXPECT_FALSE(fs::exists(crashed));
+  EXPECT_TRUE(fs::exists(dir / "runs/sta/random_search/seed-1/summary.json"));
+  EXPECT_EQ(files_under(dir / "runs" / "smc" / "nlopt_LN_BOBYQA", "seed-1"), finished_before);
+  // A retried run's directory is replaced whole: nothing of the failed attempt stays.
+  { std::ofstream(dir / "runs/smc/pso/seed-2/stale.txt") << "x"; }
+  again = run(base + "--resume --out " + dir.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(files_under(dir, "tables"), before);
+  EXPECT_FALSE(fs::exists(dir / "runs/smc/pso/seed-2/stale.txt"));
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 10);
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 0);
+  EXPECT_EQ(slurp(dir / "compare.md").find("## Failed runs"), std::string::npos);
+}
+
+TEST(CompareFailures, EveryRunFailingIsExit1AndResumeRunsThemAgain) {
+  const fs::path dir = fresh_dir("all_failed");
+  const std::string args = " compare --controllers smc --tuners pso,random_search --seeds 2 --budget 200 "
+                           "--set horizon=1 --threads 2 --quiet --no-plots --out " + dir.string();
+  // A file size limit of 20 KiB: every run's trace.csv is larger.
+  const CliRun r = run_shell("(ulimit -f 20; " + std::string(AUVTUNE_BINARY) + args + ")");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("4 of 4 runs failed"), std::string::npos) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 4);
+  // Each says why (the write failed: the file is too large) and no temporary is left.
+  EXPECT_NE(slurp(dir / "runs/smc/pso/seed-1/failed.json").find("trace.csv: File too large"), std::string::npos)
+      << slurp(dir / "runs/smc/pso/seed-1/failed.json");
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  const CliRun again = run_shell(std::string(AUVTUNE_BINARY) + args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 4);
+  EXPECT_EQ(count_files_named(dir / "runs", "failed.json"), 0);
+}
+
+// A small tournament for the tests below: 1 controller x 2 stochastic tuners.
+std::string small_compare(int seeds, const std::string& extra, const fs::path& out) {
+  return "compare --controllers smc --tuners pso,random_search --seeds " + std::to_string(seeds) +
+         " --budget 30 --threads 2 --quiet --no-plots --set horizon=1 " + extra + " --out " + out.string();
+}
+
+TEST(CompareResume, AnotherScenarioIsRefusedNamingTheField) {
+  const fs::path dir = fresh_dir("resume_mismatch");
+  ASSERT_EQ(run(small_compare(2, "", dir)).exit_code, 0);
+  const auto before = files_under(dir, "runs");
+  ASSERT_EQ(count_files_named(dir / "runs", "summary.json"), 4);
+  // More seeds and another disturbance level: the runs on disk belong to another scenario.
+  CliRun r = run(small_compare(3, "--set disturbance.level=50 --resume", dir));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("scenario.disturbance.level: 0.0 on disk, 50.0 now"), std::string::npos) << r.output;
+  // Without the tournament file the first run's own key says the same.
+  fs::remove(dir / "compare.json");
+  r = run(small_compare(3, "--set disturbance.level=50 --resume", dir));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("run smc/pso/1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("scenario.disturbance.level"), std::string::npos) << r.output;
+  // Another budget, another initial state, another scenario name: each named.
+  for (const auto& [extra, field] : std::vector<std::pair<std::string, std::string>>{
+           {"--budget 31", "budget"}, {"--set initial.x=1.5", "scenario.pose0[0]"}, {"--set name=other", "scenario.name"}}) {
+    r = run(small_compare(2, extra + " --resume", dir));
+    EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.output;
+    EXPECT_NE(r.output.find(field), std::string::npos) << extra << "\n" << r.output;
+  }
+  EXPECT_EQ(files_under(dir, "runs"), before) << "a refused --resume changes no run";
+  // A run from before run keys: --resume cannot tell it apart, --report-only reads it.
+  {
+    const fs::path file = dir / "runs/smc/pso/seed-1/summary.json";
+    auto j = nlohmann::json::parse(slurp(file));
+    j.erase("run_key");
+    j.erase("fingerprint");
+    std::ofstream(file) << j.dump(2) << "\n";
+    r = run(small_compare(2, "--resume", dir));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("has no run key"), std::string::npos) << r.output;
+    r = run(small_compare(2, "--report-only", dir));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ofstream(file) << before.at("runs/smc/pso/seed-1/summary.json");
+  }
+  // The same settings with one more seed: the tournament grows by the new seed only.
+  r = run(small_compare(3, "--resume", dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 6);
+  for (const auto& [name, contents] : before) EXPECT_EQ(slurp(dir / name), contents) << name << " was rewritten";
+}
+
+TEST(CompareOutput, ANewRunsFolderByDefaultAndForceStartsAgain) {
+  const fs::path root = fresh_dir("default_out");
+  fs::create_directories(root);
+  const CliRun r = run_shell("cd " + root.string() + " && " + AUVTUNE_BINARY + " compare --controllers smc "
+                             "--tuners random_search --seeds 1 --budget 20 --threads 1 --quiet --no-plots --set horizon=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<fs::path> made;
+  for (const auto& e : fs::directory_iterator(root / "runs")) made.push_back(e.path());
+  ASSERT_EQ(made.size(), 1u);
+  const fs::path dir = made[0];
+  EXPECT_EQ(dir.filename().string().rfind("compare-", 0), 0u) << dir;
+  EXPECT_NE(r.output.find("runs/" + dir.filename().string() + "/compare.md"), std::string::npos) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 1);
+  // --resume and --report-only need to be told which tournament.
+  for (const std::string flag : {"--resume", "--report-only"}) {
+    const CliRun n = run("compare --controllers smc --tuners random_search --quiet " + flag);
+    EXPECT_EQ(n.exit_code, 2) << n.output;
+    EXPECT_NE(n.output.find("needs --out"), std::string::npos) << n.output;
+  }
+  // --force: compare's own outputs are replaced, other files stay.
+  { std::ofstream(dir / "notes.txt") << "mine"; }
+  const CliRun f = run(small_compare(1, "--force", dir));
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 2);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "runs/smc/random_search/seed-1/summary.json"))["budget"].get<int>(), 30);
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+  EXPECT_EQ(run(small_compare(1, "--force --resume", dir)).exit_code, 2);
+  fs::remove_all(root);
+}
+
+TEST(CompareResume, ACorruptSummaryIsNamedAndItsRunDoneAgain) {
+  const fs::path dir = fresh_dir("corrupt");
+  ASSERT_EQ(run(small_compare(2, "", dir)).exit_code, 0);
+  const fs::path broken = dir / "runs/smc/pso/seed-2/summary.json";
+  const auto good = nlohmann::json::parse(slurp(broken));
+  for (const std::string& bad : {good.dump().substr(0, good.dump().size() / 2), std::string("{ not json")}) {
+    { std::ofstream(broken) << bad; }
+    const CliRun r = run(small_compare(2, "--resume", dir));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(broken.string() + " is corrupt"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("done again"), std::string::npos) << r.output;
+    const auto again = nlohmann::json::parse(slurp(broken));  // done again, with the same result
+    EXPECT_EQ(again["best_cost"], good["best_cost"]);
+    EXPECT_EQ(again["best_theta"], good["best_theta"]);
+  }
+}
+
+TEST(CompareLock, ASecondCompareIntoTheSameOutIsKeptOut) {
+  const fs::path dir = fresh_dir("locked");
+  fs::create_directories(dir);
+  // This test process plays the first compare: it holds DIR/.lock.
+  const int fd = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT, 0666);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string pid = std::to_string(getpid()) + "\n";
+  ASSERT_EQ(::write(fd, pid.data(), pid.size()), static_cast<ssize_t>(pid.size()));
+  for (const std::string extra : {"", "--resume", "--force"}) {
+    const CliRun r = run(small_compare(1, extra, dir));
+    EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.output;
+    EXPECT_NE(r.output.find("is in use by another compare (process " + std::to_string(getpid()) + ")"),
+              std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir / "runs"));
+  EXPECT_FALSE(fs::exists(dir / "wall/sessions.csv"));
+  // Also when the directory already has content: the lock is what is named.
+  { std::ofstream(dir / "notes.txt") << "mine"; }
+  const CliRun busy = run(small_compare(1, "", dir));
+  EXPECT_EQ(busy.exit_code, 2) << busy.output;
+  EXPECT_NE(busy.output.find("is in use by another compare"), std::string::npos) << busy.output;
+  fs::remove(dir / "notes.txt");
+  const CliRun other = run("reproduce --quick --budget 5 --horizon 0.01 --seeds 1 --quiet --resume --out " + dir.string());
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("in use"), std::string::npos) << other.output;
+  ::close(fd);  // the first one ends: the lock goes with it
+  const CliRun r = run(small_compare(1, "", dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count_files_named(dir / "runs", "summary.json"), 2);
+}
+
+TEST(CompareResume, EditingTheScenarioFileDuringACompareChangesNoRun) {
+  const fs::path dir = fresh_dir("edited_scenario");
+  fs::create_directories(dir.parent_path());
+  const fs::path scenario = dir.parent_path() / "edited.toml";
+  { std::ofstream(scenario) << "[simulation]\nhorizon = 1.0\n"; }
+  const std::string cmd = std::string(AUVTUNE_BINARY) +
+                          " compare --controllers smc,sta --tuners pso,random_search --seeds 3 --budget 30 --threads 1 "
+                          "--quiet --no-plots --scenario " + scenario.string() + " --out " + dir.string();
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  // As soon as the first run is on disk, the file says something else.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_files_named(dir / "runs", "summary.json") == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  { std::ofstream(scenario) << "[simulation]\nhorizon = 1.0\n[disturbance]\nlevel = 50.0\n"; }
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  int runs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "runs")) {
+    if (e.path().filename() != "summary.json") continue;
+    const auto j = nlohmann::json::parse(slurp(e.path()));
+    EXPECT_EQ(j["run_key"]["scenario"]["disturbance"]["level"].get<double>(), 0.0) << e.path();
+    ++runs;
+  }
+  EXPECT_EQ(runs, 12);
 }
 
 TEST_F(Compare, TwoMpiRanksGiveTheSameTables) {

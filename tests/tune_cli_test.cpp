@@ -18,8 +18,10 @@ namespace {
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
+const std::filesystem::path kScratch = auvtune::testing::scratch_dir("tune_test");
+
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("auvtune_tune_test_" + std::to_string(getpid())) / name;
+  const auto dir = kScratch / name;
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -119,6 +121,74 @@ TEST(Tune, CountsRolloutsWhoseStateWentNonFinite) {
   EXPECT_EQ(summary["best_cost"].get<double>(), 1e10);
 }
 
+TEST(Tune, ANonFiniteObjectiveScoresThePenaltyAndIsCounted) {
+  // ζ(0) x = 1e308: the state stays finite but ITAE overflows to inf in every rollout.
+  const auto dir = fresh_dir("inf_itae");
+  const CliRun t = run("tune --controller smc --tuner random_search --budget 10 --seed 1 --set initial.x=1e308 --quiet "
+                       "--out " + dir.string());
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const std::string text = slurp(dir / "summary.json");
+  EXPECT_EQ(text.find("null"), std::string::npos) << "no number may be written as null";
+  const auto summary = nlohmann::json::parse(text);
+  EXPECT_EQ(summary["best_cost"].get<double>(), 1e10);
+  EXPECT_EQ(summary["nonfinite_rollouts"].get<int>(), 10);
+  // The best point is an evaluated one (the first, all being equal), not the box centre.
+  std::stringstream trace(slurp(dir / "trace.csv"));
+  std::string header, first;
+  std::getline(trace, header);
+  std::getline(trace, first);
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+    return out;
+  }(first);
+  ASSERT_EQ(cells.size(), 4u + 6u);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(summary["best_theta"][i].get<double>(), std::stod(cells[4 + i])) << i;
+  // simulate says the same, and writes the overflowed indices as text, not null.
+  const CliRun s = run("simulate --controller smc --params paper-smc --set initial.x=1e308 --json");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_EQ(s.output.find("null"), std::string::npos) << s.output;
+  const auto sim = nlohmann::json::parse(s.output);
+  EXPECT_EQ(sim["objective"].get<double>(), 1e10);
+  EXPECT_TRUE(sim["nonfinite"].get<bool>());
+  EXPECT_EQ(sim["indices"]["x"]["ITAE"], "inf");
+}
+
+TEST(Tune, EndsWithTheBestCostTheNamedGainsAndWhereItWrote) {
+  const auto dir = fresh_dir("ending");
+  const CliRun t = run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_NE(t.output.find("best cost "), std::string::npos) << t.output;
+  for (const auto& name : summary["parameter_names"]) EXPECT_NE(t.output.find(name.get<std::string>() + "="), std::string::npos) << name;
+  EXPECT_NE(t.output.find("wrote " + (dir / "summary.json").string() + ", trace.csv"), std::string::npos) << t.output;
+}
+
+TEST(Tune, AnExistingRunIsReplacedOnlyWithForce) {
+  const auto dir = fresh_dir("existing");
+  ASSERT_EQ(run("tune --controller smc --tuner random_search --budget 10 --seed 1 --out " + dir.string() + kShort).exit_code, 0);
+  const std::string first = slurp(dir / "summary.json");
+  CliRun r = run("tune --controller smc --tuner random_search --budget 10 --seed 2 --out " + dir.string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "summary.json"), first);
+  r = run("tune --controller smc --tuner random_search --budget 10 --seed 2 --force --out " + dir.string() + kShort);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "summary.json"))["seed"].get<int>(), 2);
+  // Nothing but the run's own files is replaced, not even with --force.
+  std::ofstream(dir / "notes.txt") << "mine";
+  r = run("tune --controller smc --tuner random_search --budget 10 --seed 3 --force --out " + dir.string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("notes.txt"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "notes.txt"), "mine");
+  // A file in the way of --out.
+  r = run("tune --controller smc --tuner random_search --budget 10 --out " + (dir / "notes.txt").string() + kShort);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a directory"), std::string::npos) << r.output;
+}
+
 TEST(Tune, RejectsBadInputWithExitCode2) {
   struct Case { std::string args, mention; };
   const Case cases[] = {
@@ -134,6 +204,7 @@ TEST(Tune, RejectsBadInputWithExitCode2) {
       {"tune --tuner nlopt:LN_BOBYQA --budget 10 --x0 1,2,x,5,30,60", "--x0"},
       {"tune --tuner pagmo:de --budget 10 --opt variant=11", "variant"},
       {"tune --tuner restart:nlopt:LN_BOBYQA --budget 10 --opt foo=1", "unknown option 'foo'"},
+      {"tune --tuner pso --budget 10 --scenario /nonexistent/s.toml", "/nonexistent/s.toml: the scenario file does not exist"},
   };
   for (const Case& c : cases) {
     const auto dir = fresh_dir("bad");
