@@ -271,7 +271,6 @@ void validate_scenario(const Scenario& s) {
     fail(w, "simulation.horizon " + fmt(s.horizon_s) + " is not a whole number of steps of " + fmt(s.step_s) +
                 " (" + fmt(n) + " steps)");
   if (n > 1e9) fail(w, "simulation.horizon / step = " + fmt(n) + " steps is too many");
-  if (s.steps() < 1) fail(w, "the rollout has no step: simulation.horizon " + fmt(s.horizon_s) + " < step " + fmt(s.step_s));
   if (s.control_period_s < 0 || !std::isfinite(s.control_period_s))
     fail(w, "simulation.control_period must be >= 0, got " + fmt(s.control_period_s));
   if (s.control_period_s > 0) {

@@ -103,7 +103,7 @@ TEST(ControlSampling, BadSettingsAreRefusedNamingTheKey) {
   EXPECT_NE(message({"control_period=0.02"}).find("needs simulation.mode"), std::string::npos);
   EXPECT_NE(message({"mode=sampled", "control_period=0.0015"}).find("not a whole number of steps"), std::string::npos);
   EXPECT_NE(message({"pose_std_x=-1"}).find("measurement noise"), std::string::npos);
-  EXPECT_NE(message({"step=1e10", "horizon=1"}).find("no step"), std::string::npos);
+  EXPECT_NE(message({"step=1e10", "horizon=1"}).find("shorter than one step"), std::string::npos);
   EXPECT_EQ(message({"mode=sampled", "control_period=0.02", "pose_std_x=0.1"}), "(accepted)");
 }
 
