@@ -199,6 +199,9 @@ if(AUVTUNE_BUILD_TESTS)
                                  ${PROJECT_SOURCE_DIR})
   add_test(NAME layering_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layering_test.py
                                            --self-test ${PROJECT_SOURCE_DIR})
+  # Seeded random corruptions of the scenario file, --set and a params file: exit 0 or 2, never a crash.
+  add_test(NAME mutation COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/mutation_test.py
+                                 $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR} 240)
   # The library and the CLI configure without GoogleTest, Google Benchmark and fuzzylite.
   add_test(NAME configure_without_test_dependencies
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/configure_minimal.sh ${PROJECT_SOURCE_DIR})
