@@ -14,6 +14,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the libraries also go into the Python
 option(AUVTUNE_BUILD_TESTS "Build the GoogleTest suite (needs GoogleTest, fuzzylite)" ON)
 option(AUVTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binaries (needs Google Benchmark, fuzzylite)" ON)
 option(AUVTUNE_WITH_MPI "Let `compare` spread runs over MPI ranks when MPI is found" ON)
+option(AUVTUNE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -28,6 +29,11 @@ set(AUVTUNE_ARCH "x86-64-v3" CACHE STRING "value for -march (empty: compiler def
 add_compile_options(-ffp-contract=off -fno-math-errno -Wall -Wextra -Wno-unused-parameter)
 if(AUVTUNE_ARCH)
   add_compile_options(-march=${AUVTUNE_ARCH} -mno-fma)
+endif()
+
+if(AUVTUNE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -87,7 +93,13 @@ target_link_libraries(auvtune_tuners PRIVATE Pagmo::pagmo)
 # pagmo's CMA-ES and xNES objects hold Eigen arrays allocated inside libpagmo, which Debian
 # builds for the x86-64 baseline: the file that destroys them must allocate as libpagmo does
 # (tuners/pagmo_es.cpp says why). The later -march wins over AUVTUNE_ARCH's.
-set_source_files_properties(tuners/pagmo_es.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
+# Under the sanitizers it is also built without them: ASan changes how Eigen allocates, and
+# this file must allocate exactly as the (unsanitised) libpagmo does.
+if(AUVTUNE_SANITIZE)
+  set_source_files_properties(tuners/pagmo_es.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic;-fno-sanitize=all")
+else()
+  set_source_files_properties(tuners/pagmo_es.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
+endif()
 # objectives/: θ ↦ ITAE sum of a closed-loop rollout, as a tuner objective (+ Jet gradient).
 auvtune_layer(objectives
   SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp
