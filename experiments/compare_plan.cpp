@@ -227,21 +227,6 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
   return false;
 }
 
-std::vector<std::string> objective_names(ControllerFamily family, const Scenario& scenario) {
-  return AuvObjective(family, scenario).names();
-}
-
-tuners::Bounds objective_bounds(ControllerFamily family, const Scenario& scenario) {
-  return AuvObjective(family, scenario).bounds();
-}
-
-std::vector<double> evaluate_objective(ControllerFamily family, const Scenario& scenario,
-                                       const std::vector<Eigen::VectorXd>& points, int threads) {
-  std::vector<double> values;
-  AuvObjective(family, scenario).evaluate_batch(points, &values, threads);
-  return values;
-}
-
 std::optional<RunRecord> load_run(const CompareConfig& config, const RunSpec& run) {
   const RunState state = run_state(config, run);
   if (state == RunState::kPending) return std::nullopt;

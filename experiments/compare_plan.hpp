@@ -88,13 +88,6 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
 // failed.json with `message`.
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message);
 
-// The tournament objective of `family` for the report's slice plot (reports/ does not
-// include the objective layer): its parameter names and bounds, and its values at
-// `points` (AuvObjective::evaluate_batch: the values the tuners saw).
-std::vector<std::string> objective_names(ControllerFamily family, const Scenario& scenario);
-tuners::Bounds objective_bounds(ControllerFamily family, const Scenario& scenario);
-std::vector<double> evaluate_objective(ControllerFamily family, const Scenario& scenario,
-                                       const std::vector<Eigen::VectorXd>& points, int threads);
 
 // What the report reads back from a run directory.
 struct RunRecord {
