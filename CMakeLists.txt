@@ -108,7 +108,7 @@ auvtune_layer(objectives
 auvtune_layer(problems SOURCES problems/problem.cpp DEPS auvtune_objectives)
 # experiments/: tuning runs, tournaments, reproduction studies; write CSV/JSON.
 auvtune_layer(experiments
-  SOURCES experiments/tuning_run.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
+  SOURCES experiments/tuning_run.cpp experiments/trace_recorder.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
           experiments/reproduce_run.cpp experiments/parameters_io.cpp experiments/run_store.cpp
           experiments/landscape_slice.cpp
   DEPS auvtune_problems nlohmann_json::nlohmann_json)

@@ -85,11 +85,28 @@ void add_simulate_command(CLI::App& app) {
     const ControllerFamily family = target.family;
     const Scenario& scenario = target.scenario;
     const ParsedParameters p = parse_parameters(family, scenario, opt->params);
-    Trace trace;
+    // The trace streams as the rollout goes (memory independent of the horizon): to stdout,
+    // or into a file that appears complete at the end (support/atomic_file.hpp).
+    std::unique_ptr<AtomicFileWriter> file;
+    if (!opt->trace_path.empty() && !trace_to_stdout) file = std::make_unique<AtomicFileWriter>(opt->trace_path);
+    std::string pending = trace_csv_header();
+    auto drain = [&](bool all) {
+      if (!all && pending.size() < (1u << 16)) return;
+      if (file) file->write(pending);
+      else std::cout.write(pending.data(), static_cast<std::streamsize>(pending.size()));
+      pending.clear();
+    };
+    const SampleSink sink = [&](const TraceRow& row) {
+      append_trace_csv_row(row, &pending);
+      drain(false);
+    };
     const Indices<double> r =
-        simulate(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &trace, trace_every);
-    if (trace_to_stdout) std::cout << trace_to_csv(trace) << std::flush;
-    else if (!opt->trace_path.empty()) write_file_atomically(opt->trace_path, trace_to_csv(trace));
+        simulate_to(family, scenario, p.theta, opt->trace_path.empty() ? nullptr : &sink, trace_every);
+    if (!opt->trace_path.empty()) {
+      drain(true);
+      if (file) file->commit();
+      else if (!(std::cout << std::flush)) throw std::runtime_error("cannot write the trace to stdout");
+    }
     if (opt->json) {
       nlohmann::json j;
       j["controller"] = family_name(family);

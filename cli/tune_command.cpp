@@ -1,6 +1,7 @@
 // auvtune tune: one tuner on one controller family's objective (docs/tuners.md).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/cli.hpp"
 #include "support/atomic_file.hpp"
@@ -98,14 +99,25 @@ void add_tune_command(CLI::App& app) {
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
     if (!opt->out_dir.empty()) check_run_output(opt->out_dir, opt->force);
     const ProgressLine progress(family_name(r.family) + " " + r.tuner, opt->quiet);
-    const tuners::Summary s = run_tuning(r, progress.callback());
-    if (!opt->out_dir.empty()) {  // the whole directory at once: the new run, or the old one
-      StagedDirectory staged(opt->out_dir);
-      write_tuning_outputs(staged.path(), s, r);
-      staged.commit();
+    // The trace streams to --out's trace.csv as the run goes (memory independent of the
+    // budget); the directory appears whole at the end, the new run or the old one.
+    std::optional<StagedDirectory> staged;
+    std::optional<TraceRecorder> recorder;
+    if (opt->out_dir.empty()) {
+      recorder.emplace();
+    } else {
+      staged.emplace(opt->out_dir);
+      recorder.emplace(staged->path(), parameter_spec(r.family, r.scenario).dimension(), false);
+    }
+    const tuners::Summary s = run_tuning(r, progress.callback(), &*recorder);
+    recorder->close();
+    const nlohmann::json summary = summary_to_json(s, r, recorder->nonfinite_rollouts());
+    if (staged) {
+      write_file_atomically(staged->path() / "summary.json", summary.dump(2) + "\n");
+      staged->commit();
     }
     if (opt->json) {
-      std::cout << summary_to_json(s, r).dump(2) << std::endl;
+      std::cout << summary.dump(2) << std::endl;
       if (!opt->out_dir.empty())
         std::cerr << "wrote " << (std::filesystem::path(opt->out_dir) / "summary.json").string() << ", trace.csv\n";
     }

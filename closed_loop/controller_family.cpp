@@ -12,8 +12,8 @@ namespace auvtune {
 namespace {
 
 template <template <typename> class Law>
-Indices<double> simulate_law(const Scenario& scenario, const double* theta, Trace* trace, int trace_every) {
-  return rollout<double, Law>(scenario, theta, trace, trace_every);
+Indices<double> simulate_law(const Scenario& scenario, const double* theta, const SampleSink* sink, int trace_every) {
+  return rollout_to<double, Law>(scenario, theta, sink, trace_every);
 }
 
 template <template <typename> class Law>
@@ -126,8 +126,15 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                          Trace* trace, int trace_every) {
+  if (!trace) return simulate_to(family, scenario, theta, nullptr, trace_every);
+  const SampleSink keep = [trace](const TraceRow& row) { trace->push_back(row); };
+  return simulate_to(family, scenario, theta, &keep, trace_every);
+}
+
+Indices<double> simulate_to(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
+                            const SampleSink* sink, int trace_every) {
   check_parameters(family, scenario, theta);
-  Indices<double> r = family->simulate(scenario, theta.data(), trace, trace_every);
+  Indices<double> r = family->simulate(scenario, theta.data(), sink, trace_every);
   score_nonfinite_objective(&r);
   return r;
 }

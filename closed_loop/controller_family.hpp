@@ -24,7 +24,7 @@ struct ControllerFamilyInfo {
   int dimension = 0;        // length of θ
   ParameterSpec (*parameters)(const ControllerSettings&) = nullptr;
   // One double rollout (what `simulate` and every objective evaluation run).
-  Indices<double> (*simulate)(const Scenario&, const double* theta, Trace* trace, int trace_every) = nullptr;
+  Indices<double> (*simulate)(const Scenario&, const double* theta, const SampleSink* sink, int trace_every) = nullptr;
   // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
   // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane.
   void (*simulate_lanes)(const Scenario&, const double* const* theta, int count, int width,
@@ -69,5 +69,8 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 // One rollout in double (what `simulate` and every objective evaluation run).
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario,
                          const Eigen::VectorXd& theta, Trace* trace = nullptr, int trace_every = 1);
+// The same, each traced sample passed to `sink` (if not null) as the rollout goes.
+Indices<double> simulate_to(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
+                            const SampleSink* sink, int trace_every = 1);
 
 }  // namespace auvtune

@@ -2,6 +2,7 @@
 // accumulated at the samples t_n = n·h, n = 0..N. Written once for every scalar type.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "controllers/controller.hpp"
@@ -18,6 +19,9 @@ struct TraceRow {
   Vec3<double> pose, pose_ref, nu, tau, surface, lambda, k;
 };
 using Trace = std::vector<TraceRow>;
+// Receives each traced sample as the rollout goes (a CSV writer streaming to disk, so a
+// long horizon costs no memory).
+using SampleSink = std::function<void(const TraceRow&)>;
 
 // Whether a scenario uses the closed loop's optional features (measurement noise, a control
 // period of more than one step). Rollouts instantiate ClosedLoop with kExtras = false when
@@ -238,9 +242,9 @@ inline Vec3<double> to_double(const Vec3<S>& v) {
 }
 
 // Runs the closed loop of Controller with parameters θ on the scenario.
-// If `trace` is given, one row per sample is appended every `trace_every` steps.
+// If `sink` is given, it receives one row per sample every `trace_every` steps.
 template <typename S, template <typename> class Controller, bool kExtras>
-Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, int trace_every) {
+Indices<S> rollout_with(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every) {
   using Loop = ClosedLoop<S, Controller, kExtras>;
   using State = typename Loop::State;
   Loop loop(scenario, theta);
@@ -251,8 +255,8 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, 
   long n = 0;
   for (;; ++n) {
     const typename Loop::Sample at_n = loop.sample(n, x, &acc);
-    if (trace && n % trace_every == 0) {
-      trace->push_back({at_n.point.t_s, to_double(at_n.point.pose_earth), at_n.point.ref.pose,
+    if (sink && n % trace_every == 0) {
+      (*sink)({at_n.point.t_s, to_double(at_n.point.pose_earth), at_n.point.ref.pose,
                         to_double(at_n.point.nu_body), to_double(at_n.tau_applied),
                         to_double(at_n.law.surface), to_double(loop.controller().lambda_in_force()),
                         to_double(loop.controller().k_in_force())});
@@ -270,9 +274,17 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, 
 }
 
 template <typename S, template <typename> class Controller>
+Indices<S> rollout_to(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every = 1) {
+  if (uses_loop_extras(scenario)) return rollout_with<S, Controller, true>(scenario, theta, sink, trace_every);
+  return rollout_with<S, Controller, false>(scenario, theta, sink, trace_every);
+}
+
+// The same, with the samples (if asked for) kept in `trace`.
+template <typename S, template <typename> class Controller>
 Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr, int trace_every = 1) {
-  if (uses_loop_extras(scenario)) return rollout_with<S, Controller, true>(scenario, theta, trace, trace_every);
-  return rollout_with<S, Controller, false>(scenario, theta, trace, trace_every);
+  if (!trace) return rollout_to<S, Controller>(scenario, theta, nullptr, trace_every);
+  const SampleSink keep = [trace](const TraceRow& row) { trace->push_back(row); };
+  return rollout_to<S, Controller>(scenario, theta, &keep, trace_every);
 }
 
 }  // namespace auvtune

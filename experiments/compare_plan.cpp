@@ -203,20 +203,16 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     if (!expected_fingerprint.empty() && fingerprint(run_key(request)) != expected_fingerprint)
       throw std::logic_error("the worker's run key differs from the one its parent planned (" +
                              fingerprint(run_key(request)) + " vs " + expected_fingerprint + ")");
-    const tuners::Summary s = run_tuning(request);
-    std::vector<int> eval;
-    std::vector<double> time_s, value, best;
-    for (const tuners::TraceRow& row : s.trace) {
-      eval.push_back(row.eval);
-      time_s.push_back(row.wall_time_s);
-      value.push_back(row.value);
-      best.push_back(row.best_so_far);
-    }
     // The whole run directory at once (summary.json, trace.csv, best_so_far.csv), replacing
-    // an earlier failed attempt: never a new trace.csv beside an old summary.json.
+    // an earlier failed attempt: never a new trace.csv beside an old summary.json. The trace
+    // streams into it as the run goes, so memory does not grow with the budget.
     StagedDirectory staged(run_dir(config, run));
-    write_file_atomically(staged.path() / "best_so_far.csv", best_so_far_csv(eval, time_s, value, best));
-    write_tuning_outputs(staged.path(), s, request);
+    TraceRecorder recorder(staged.path(), parameter_spec(request.family, request.scenario).dimension(),
+                           /*best_so_far_csv=*/true);
+    const tuners::Summary s = run_tuning(request, {}, &recorder);
+    recorder.close();
+    write_file_atomically(staged.path() / "summary.json",
+                          summary_to_json(s, request, recorder.nonfinite_rollouts()).dump(2) + "\n");
     staged.commit();
     return true;
   } catch (const std::exception& e) {

@@ -38,22 +38,28 @@ inline nlohmann::json indices_to_json(const Indices<double>& r) {
   return j;
 }
 
-// One row per sample: t, ζ, ζ_d, ν, τ, s, λ and k in force.
-inline std::string trace_to_csv(const Trace& trace) {
-  std::string out =
-      "t_s,x_m,y_m,psi_rad,x_ref_m,y_ref_m,psi_ref_rad,u_mps,v_mps,r_radps,tau_surge_N,tau_sway_N,"
-      "tau_yaw_Nm,s_x,s_y,s_psi,lambda_x,lambda_y,lambda_psi,k_x,k_y,k_psi\n";
+// The trace CSV: one row per sample: t, ζ, ζ_d, ν, τ, s, λ and k in force.
+inline const char* trace_csv_header() {
+  return "t_s,x_m,y_m,psi_rad,x_ref_m,y_ref_m,psi_ref_rad,u_mps,v_mps,r_radps,tau_surge_N,tau_sway_N,"
+         "tau_yaw_Nm,s_x,s_y,s_psi,lambda_x,lambda_y,lambda_psi,k_x,k_y,k_psi\n";
+}
+
+// Appends one row of the trace CSV to `out`.
+inline void append_trace_csv_row(const TraceRow& row, std::string* out) {
   char buf[64];
-  for (const TraceRow& row : trace) {
-    std::snprintf(buf, sizeof buf, "%.6f", row.t_s);
-    out += buf;
-    for (const Vec3<double>* v : {&row.pose, &row.pose_ref, &row.nu, &row.tau, &row.surface, &row.lambda, &row.k})
-      for (int i = 0; i < 3; ++i) {
-        std::snprintf(buf, sizeof buf, ",%.10g", (*v)[i]);
-        out += buf;
-      }
-    out += "\n";
-  }
+  std::snprintf(buf, sizeof buf, "%.6f", row.t_s);
+  *out += buf;
+  for (const Vec3<double>* v : {&row.pose, &row.pose_ref, &row.nu, &row.tau, &row.surface, &row.lambda, &row.k})
+    for (int i = 0; i < 3; ++i) {
+      std::snprintf(buf, sizeof buf, ",%.10g", (*v)[i]);
+      *out += buf;
+    }
+  *out += "\n";
+}
+
+inline std::string trace_to_csv(const Trace& trace) {
+  std::string out = trace_csv_header();
+  for (const TraceRow& row : trace) append_trace_csv_row(row, &out);
   return out;
 }
 

@@ -105,7 +105,8 @@ std::optional<Eigen::VectorXd> start_point(const TuningRequest& r, const tuners:
 
 }  // namespace
 
-tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress) {
+tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress,
+                           TraceRecorder* recorder) {
   // Unknown tuner or option: invalid_argument before any work.
   tuners::check_tuner_options(request.tuner, request.tuner_options);
   const BoundedAuvObjective objective(request);
@@ -116,10 +117,12 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   run.validate = request.validate;
   run.x0 = start_point(request, objective);
   run.progress = std::move(progress);
+  if (recorder) run.trace_output = recorder->output();
   return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
 }
 
-nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r) {
+nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,
+                               std::optional<int> nonfinite_rollouts) {
   const BoundedAuvObjective objective(r);
   nlohmann::json j;
   j["controller"] = family_name(r.family);
@@ -149,9 +152,12 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r)
   j["evaluations_used"] = s.evaluations_used;
   // Rollouts whose state or objective went non-finite score exactly the penalty (docs/indices.md):
   // count them.
-  int nonfinite = 0;
-  for (const tuners::TraceRow& row : s.trace) nonfinite += row.value == kNonFinitePenalty ? 1 : 0;
-  j["nonfinite_rollouts"] = nonfinite;
+  if (!nonfinite_rollouts) {
+    int nonfinite = 0;
+    for (const tuners::TraceRow& row : s.trace) nonfinite += row.value == kNonFinitePenalty ? 1 : 0;
+    nonfinite_rollouts = nonfinite;
+  }
+  j["nonfinite_rollouts"] = *nonfinite_rollouts;
   j["gradient_evaluations"] = s.gradient_evaluations;
   j["wall_time_s"] = s.wall_time_s;
   j["iteration_best_cost"] = s.iteration_best_cost;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "closed_loop/controller_family.hpp"
+#include "experiments/trace_recorder.hpp"
 #include "tuners/tuner_options.hpp"
 #include "tuners/tuner.hpp"
 
@@ -45,9 +46,13 @@ BoundOverride parse_bound_override(const std::string& text);
 // Runs it; throws std::invalid_argument for bad requests (unknown tuner, budget <= 0,
 // lo > hi, unknown parameter name, an x0 of the wrong length or outside the bounds, an x0
 // for a tuner that does not start from a point).
-tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress = {});
+// With a `recorder`, the trace goes to it row by row and Summary::trace stays empty.
+tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress = {},
+                           TraceRecorder* recorder = nullptr);
 
-nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request);
+// `nonfinite_rollouts`: counted by the run's TraceRecorder; without it, from summary.trace.
+nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request,
+                               std::optional<int> nonfinite_rollouts = std::nullopt);
 
 // DIR/summary.json and DIR/trace.csv, each complete or absent.
 void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summary& summary,

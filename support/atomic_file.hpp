@@ -56,31 +56,77 @@ inline std::filesystem::path follow_links(std::filesystem::path path) {
 
 }  // namespace atomic_file_detail
 
+// A file written piece by piece (a streamed trace) with the same guarantee: the target
+// appears complete at commit(), or not at all. Pieces are buffered (64 KiB) and written
+// with write(2), so memory does not grow with the file. A target that is not a regular
+// file is written through as it comes. Destroyed before commit() (an exception), the
+// temporary is removed. Errors throw std::runtime_error naming the file and the reason.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::filesystem::path& path) : path_(path) {
+    namespace d = atomic_file_detail;
+    const std::filesystem::path target = d::follow_links(path);
+    struct stat st {};
+    if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      if (S_ISDIR(st.st_mode)) throw std::runtime_error("cannot write " + path.string() + ": it is a directory");
+      fd_ = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);  // a device, FIFO or socket: written through
+      if (fd_ < 0) d::fail("cannot open", path, errno);
+      return;
+    }
+    if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+    target_ = target;
+    tmp_ = target.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd_ < 0) atomic_file_detail::fail("cannot create", tmp_, errno);
+  }
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_ && !tmp_.empty()) ::unlink(tmp_.c_str());
+  }
+
+  void write(const std::string& piece) {
+    buffer_ += piece;
+    if (buffer_.size() >= kBufferBytes) flush();
+  }
+
+  void commit() {
+    flush();
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) fail(errno);
+    if (!tmp_.empty() && ::rename(tmp_.c_str(), target_.c_str()) != 0) fail(errno);
+    committed_ = true;
+  }
+
+ private:
+  static constexpr std::size_t kBufferBytes = 1 << 16;
+
+  void flush() {
+    if (buffer_.empty()) return;
+    const int error = atomic_file_detail::write_all(fd_, buffer_);
+    buffer_.clear();
+    if (error) fail(error);
+  }
+  [[noreturn]] void fail(int error) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (!tmp_.empty()) ::unlink(tmp_.c_str());
+    tmp_.clear();
+    atomic_file_detail::fail("cannot write", path_, error);
+  }
+
+  std::filesystem::path path_, target_, tmp_;
+  int fd_ = -1;
+  bool committed_ = false;
+  std::string buffer_;
+};
+
 inline void write_file_atomically(const std::filesystem::path& path, const std::string& contents) {
-  namespace d = atomic_file_detail;
-  const std::filesystem::path target = d::follow_links(path);
-  struct stat st {};
-  if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    if (S_ISDIR(st.st_mode)) throw std::runtime_error("cannot write " + path.string() + ": it is a directory");
-    // A device, FIFO or socket: written through, never replaced.
-    const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
-    if (fd < 0) d::fail("cannot open", path, errno);
-    const int error = d::write_all(fd, contents);
-    const int close_error = ::close(fd) == 0 ? 0 : errno;
-    if (error || close_error) d::fail("cannot write", path, error ? error : close_error);
-    return;
-  }
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::filesystem::path tmp = target.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) d::fail("cannot create", tmp, errno);
-  int error = d::write_all(fd, contents);
-  if (::close(fd) != 0 && !error) error = errno;
-  if (!error && ::rename(tmp.c_str(), target.c_str()) != 0) error = errno;
-  if (error) {
-    ::unlink(tmp.c_str());
-    d::fail("cannot write", path, error);
-  }
+  AtomicFileWriter writer(path);
+  writer.write(contents);
+  writer.commit();
 }
 
 // A directory written under a temporary name beside `target` (.<name>.tmp.<pid>) and

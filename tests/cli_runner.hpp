@@ -18,28 +18,6 @@ struct CliRun {
   std::string output;  // stdout + stderr
 };
 
-inline CliRun run(const std::string& args) {
-  const std::string cmd = std::string(AUVTUNE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-// The same with `dir` as the working directory.
-inline CliRun run_in(const std::string& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir + "' && " + std::string(AUVTUNE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-inline CliRun run_in(const std::filesystem::path& dir, const std::string& args) { return run_in(dir.string(), args); }
-
 // Any shell command line (stdout + stderr).
 inline CliRun run_shell(const std::string& command) {
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
@@ -49,6 +27,14 @@ inline CliRun run_shell(const std::string& command) {
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+inline CliRun run(const std::string& args) { return run_shell(std::string(AUVTUNE_BINARY) + " " + args); }
+
+// The same with `dir` as the working directory.
+inline CliRun run_in(const std::string& dir, const std::string& args) {
+  return run_shell("cd '" + dir + "' && " + std::string(AUVTUNE_BINARY) + " " + args);
+}
+inline CliRun run_in(const std::filesystem::path& dir, const std::string& args) { return run_in(dir.string(), args); }
 
 // Removes a folder when the test program ends (a GoogleTest environment's TearDown).
 class RemoveWhenDone : public ::testing::Environment {

@@ -300,7 +300,7 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
     throw std::invalid_argument("tuner '" + tuner +
                                 "' needs a gradient, but the objective has none (use '" + tuner +
                                 "_numeric')");
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
   const int n = budget.dimension();
   detail::start_point(budget, run);  // checks x0
   std::vector<double> iteration_best;
@@ -380,7 +380,7 @@ Summary run_ceres(const Objective& objective, const TunerRunOptions& run,
               std::to_string(ceres_summary.iterations.size()) + " iterations)";
   }
 
-  const double initial_cost = budget.trace().empty() ? 0.0 : budget.trace().front().value;
+  const double initial_cost = budget.first_value();
   return detail::finish_summary(budget, run, tuner, to_reason(termination, budget), message,
                                 initial_cost, std::move(iteration_best));
 }

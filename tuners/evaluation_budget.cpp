@@ -36,7 +36,7 @@ void check_bounds(const Bounds& bounds, int dimension) {
 }
 
 EvaluationBudget::EvaluationBudget(const Objective& objective, int budget, int threads,
-                                   ProgressCallback progress)
+                                   ProgressCallback progress, TraceOutput trace_output)
     : objective_(objective),
       dimension_(objective.dimension()),
       bounds_(objective.bounds()),
@@ -44,12 +44,14 @@ EvaluationBudget::EvaluationBudget(const Objective& objective, int budget, int t
       threads_(threads),
       progress_(std::move(progress)),
       start_(std::chrono::steady_clock::now()),
-      best_value_(std::numeric_limits<double>::infinity()) {
+      best_value_(std::numeric_limits<double>::infinity()),
+      trace_output_(std::move(trace_output)) {
   if (budget <= 0) throw std::invalid_argument("budget must be > 0, got " + std::to_string(budget));
   if (threads < 1)
     throw std::invalid_argument("threads must be >= 1, got " + std::to_string(threads));
   check_bounds(bounds_, dimension_);
-  trace_.reserve(static_cast<size_t>(std::min(budget, 1 << 16)));  // a huge budget may stop early
+  if (trace_output_.keep)
+    trace_.reserve(static_cast<size_t>(std::min(budget, 1 << 16)));  // a huge budget may stop early
 }
 
 Eigen::VectorXd EvaluationBudget::centre() const { return 0.5 * (bounds_.lower + bounds_.upper); }
@@ -136,6 +138,13 @@ void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool g
     best_value_ = value;
     best_theta_ = theta;
   }
+  if (used_ == 1) first_value_ = value;
+  if (checkpoint_every_ > 0 && used_ == next_checkpoint_) {
+    checkpoints_.push_back(best_value_);
+    last_checkpoint_ = used_;
+    next_checkpoint_ += checkpoint_every_;
+  }
+  if (!trace_output_.keep && !trace_output_.sink) return;
   TraceRow row;
   row.eval = used_;
   row.wall_time_s = wall_time_s;
@@ -143,7 +152,22 @@ void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool g
   row.best_so_far = best_value_;
   row.gradient = gradient;
   row.theta = theta;
-  trace_.push_back(std::move(row));
+  if (trace_output_.sink) trace_output_.sink(row);
+  if (trace_output_.keep) trace_.push_back(std::move(row));
+}
+
+void EvaluationBudget::set_best_checkpoints(int first, int every) {
+  if (used_ != 0) throw std::logic_error("EvaluationBudget::set_best_checkpoints after the first evaluation");
+  checkpoint_first_ = first;
+  checkpoint_every_ = first > 0 && every > 0 ? every : 0;
+  next_checkpoint_ = first;
+  checkpoints_.clear();
+}
+
+std::vector<double> EvaluationBudget::checkpoint_bests() const {
+  std::vector<double> out = checkpoints_;
+  if (checkpoint_every_ > 0 && used_ >= checkpoint_first_ && used_ > last_checkpoint_) out.push_back(best_value_);
+  return out;
 }
 
 void EvaluationBudget::maybe_report_progress(bool finished) {

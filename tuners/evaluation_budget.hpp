@@ -18,7 +18,7 @@
 // - Bounds. Every point is projected into the box before it is evaluated: each coordinate
 //   is clamped to [lower_i, upper_i], and a NaN coordinate is replaced by the centre of its
 //   interval. The trace records the projected point, i.e. what was really evaluated.
-// - Trace. One TraceRow per evaluation, in evaluation order. A batch's rows are in
+// - Trace. One TraceRow per evaluation, in evaluation order (kept and/or streamed). A batch's rows are in
 //   population order and all carry the batch's completion time, so the trace does not
 //   depend on the thread count. Best-so-far ignores non-finite values.
 //
@@ -61,8 +61,9 @@ class EvaluationBudget {
 
   // Throws std::invalid_argument for budget <= 0, threads < 1 or bad bounds (check_bounds).
   // `objective` must outlive this object.
+  // `trace_output` says where the rows go (trace.hpp: kept, streamed, or both).
   EvaluationBudget(const Objective& objective, int budget, int threads = 1,
-                   ProgressCallback progress = {});
+                   ProgressCallback progress = {}, TraceOutput trace_output = {});
 
   const Objective& objective() const { return objective_; }
   int dimension() const { return dimension_; }
@@ -100,8 +101,17 @@ class EvaluationBudget {
   double best_value() const { return best_value_; }
   const Eigen::VectorXd& best_theta() const { return best_theta_; }
 
+  // The rows kept (all of them, unless the TraceOutput said keep = false: then none).
   const std::vector<TraceRow>& trace() const { return trace_; }
   std::vector<TraceRow> take_trace() { return std::move(trace_); }
+  // The value of the first evaluation (0 before it): a local method's start cost.
+  double first_value() const { return first_value_; }
+
+  // Best-so-far checkpoints, kept without the trace: after evaluation `first`, then after
+  // every `every` more, and — read by checkpoint_bests() — after the last one if it falls
+  // between two (pagmo's per-generation curve). Call before the first evaluation.
+  void set_best_checkpoints(int first, int every);
+  std::vector<double> checkpoint_bests() const;
 
   double elapsed_s() const;
   // Reports final progress (finished = true) if there is an observer. Idempotent.
@@ -126,7 +136,11 @@ class EvaluationBudget {
   bool refused_ = false;
   double best_value_;
   Eigen::VectorXd best_theta_;
+  TraceOutput trace_output_;
   std::vector<TraceRow> trace_;
+  double first_value_ = 0.0;
+  int checkpoint_first_ = 0, checkpoint_every_ = 0, next_checkpoint_ = 0, last_checkpoint_ = 0;
+  std::vector<double> checkpoints_;
 };
 
 }  // namespace auvtune::tuners

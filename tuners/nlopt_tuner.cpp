@@ -174,7 +174,7 @@ Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
   if (options.uses_gradient() && !objective.has_gradient())
     throw std::invalid_argument("tuner '" + tuner +
                                 "' needs a gradient, but the objective has none");
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
   const int n = budget.dimension();
   const Bounds& bounds = budget.bounds();
 
@@ -242,7 +242,7 @@ Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
   if (!failure.empty()) message += " (" + failure + ")";
   if (is_mlsl(options.algorithm)) message += ", local " + options.local_algorithm;
 
-  const double initial_cost = budget.trace().empty() ? 0.0 : budget.trace().front().value;
+  const double initial_cost = budget.first_value();
   return detail::finish_summary(budget, run, tuner, reason, message, initial_cost, {});
 }
 

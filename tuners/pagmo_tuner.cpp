@@ -405,19 +405,9 @@ bool seed_population(const std::vector<Eigen::VectorXd>& points, EvaluationBudge
   return evaluated == static_cast<int>(points.size());
 }
 
-// Best so far after the initial population and after each generation (from the trace).
-std::vector<double> generation_bests(const std::vector<TraceRow>& trace, int first, int per_generation) {
-  std::vector<double> out;
-  if (per_generation <= 0 || static_cast<int>(trace.size()) < first || first <= 0) return out;
-  out.push_back(trace[static_cast<std::size_t>(first - 1)].best_so_far);
-  for (int end = first + per_generation; end - per_generation < static_cast<int>(trace.size()); end += per_generation)
-    out.push_back(trace[static_cast<std::size_t>(std::min(end, static_cast<int>(trace.size())) - 1)].best_so_far);
-  return out;
-}
-
 Summary run_ipop_cmaes(const Objective& objective, const TunerRunOptions& run, const PagmoOptions& options) {
   const std::string tuner = "pagmo:ipop_cmaes";
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
   const int lambda0 = population_size(Algo::kIpopCmaes, options, budget.dimension(), run.budget, tuner);
   RunContext context{&budget, nullptr, Eigen::VectorXd(budget.dimension()), {}, {}};
   const pagmo::problem problem{BudgetedProblem(&context)};
@@ -583,7 +573,7 @@ Summary run_pagmo(const Objective& objective, const TunerRunOptions& run, const 
   if (a == Algo::kIpopCmaes) return run_ipop_cmaes(objective, run, options);
   const std::string tuner = "pagmo:" + options.algorithm;
 
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
   const int n = budget.dimension();
   const Eigen::VectorXd start = detail::start_point(budget, run);
   const int size = population_size(a, options, n, run.budget, tuner);
@@ -598,6 +588,8 @@ Summary run_pagmo(const Objective& objective, const TunerRunOptions& run, const 
     points = {start};
   else
     points = uniform_points(budget.bounds(), size, derive_seed(run.seed, 2));
+  // Best so far after the initial population and after each generation.
+  budget.set_best_checkpoints(static_cast<int>(points.size()), per_generation);
   double initial_cost = 0.0;
   const bool complete = seed_population(points, budget, &pop, &initial_cost);
 
@@ -652,8 +644,7 @@ Summary run_pagmo(const Objective& objective, const TunerRunOptions& run, const 
     message = "pagmo " + options.algorithm + ": the budget ended within the initial population of " +
               std::to_string(points.size());
   }
-  std::vector<double> iteration_best =
-      generation_bests(budget.trace(), static_cast<int>(points.size()), per_generation);
+  std::vector<double> iteration_best = budget.checkpoint_bests();
   return detail::finish_summary(budget, run, tuner, reason, message, initial_cost, std::move(iteration_best));
 }
 

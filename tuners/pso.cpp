@@ -49,7 +49,7 @@ bool PsoOptions::IsValid(std::string* why) const {
 Summary run_pso(const Objective& objective, const TunerRunOptions& run, const PsoOptions& options) {
   detail::require_valid(run, "run options");
   detail::require_valid(options, "pso options");
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
 
   const int n = budget.dimension();
   const int swarm = options.swarm_size;

@@ -20,7 +20,7 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
                           const RandomSearchOptions& options) {
   detail::require_valid(run, "run options");
   detail::require_valid(options, "random search options");
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
 
   const int n = budget.dimension();
   const Eigen::VectorXd& lb = budget.bounds().lower;

@@ -79,7 +79,7 @@ std::vector<Eigen::VectorXd> restart_start_points(const Bounds& bounds, std::uin
 Summary run_restarts(const Objective& objective, const TunerRunOptions& run, const std::string& local_name,
                      const TunerRunFunction& local, const OptionMap& options) {
   detail::require_valid(run, "run options");
-  EvaluationBudget budget(objective, run.budget, run.threads, run.progress);
+  EvaluationBudget budget(objective, run.budget, run.threads, run.progress, run.trace_output);
   StartPoints starts(budget.bounds(), run.seed, detail::start_point(budget, run));
   const ForwardingObjective forwarding(&budget);
 
@@ -93,6 +93,7 @@ Summary run_restarts(const Objective& objective, const TunerRunOptions& run, con
     local_run.seed = derive_seed(run.seed, run_bests.size() + 1);
     local_run.threads = run.threads;
     local_run.validate = false;
+    local_run.trace_output.keep = false;  // the rows are this budget's (kept or streamed as `run` says)
     local_run.x0 = starts.next();
     const int before = budget.evaluations_used();
     const Summary s = local(forwarding, local_run, options);

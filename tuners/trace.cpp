@@ -9,17 +9,22 @@
 
 namespace auvtune::tuners {
 
-void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace) {
-  const Eigen::Index n = trace.empty() ? 0 : trace.front().theta.size();
+void write_trace_csv_header(std::ostream& out, Eigen::Index dimension) {
   out << "eval,wall_time_s,value,best_so_far";
-  for (Eigen::Index i = 0; i < n; ++i) out << ",theta_" << i;
+  for (Eigen::Index i = 0; i < dimension; ++i) out << ",theta_" << i;
   out << '\n';
-  for (const TraceRow& row : trace) {
-    out << row.eval << ',' << format_double(row.wall_time_s) << ',' << format_double(row.value)
-        << ',' << format_double(row.best_so_far);
-    for (Eigen::Index i = 0; i < row.theta.size(); ++i) out << ',' << format_double(row.theta[i]);
-    out << '\n';
-  }
+}
+
+void write_trace_csv_row(std::ostream& out, const TraceRow& row) {
+  out << row.eval << ',' << format_double(row.wall_time_s) << ',' << format_double(row.value)
+      << ',' << format_double(row.best_so_far);
+  for (Eigen::Index i = 0; i < row.theta.size(); ++i) out << ',' << format_double(row.theta[i]);
+  out << '\n';
+}
+
+void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace) {
+  write_trace_csv_header(out, trace.empty() ? 0 : trace.front().theta.size());
+  for (const TraceRow& row : trace) write_trace_csv_row(out, row);
 }
 
 void write_trace_csv(const std::string& path, const std::vector<TraceRow>& trace) {

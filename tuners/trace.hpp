@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -22,10 +23,24 @@ struct TraceRow {
   Eigen::VectorXd theta;     // the point actually evaluated (already clamped to bounds)
 };
 
+// Receives each row as it is recorded (e.g. a CSV writer streaming to disk).
+using TraceSink = std::function<void(const TraceRow&)>;
+
+// Where a run's rows go: into Summary::trace (keep = true, the default) and/or, as they
+// are recorded, to `sink`. With keep = false and a sink, a run's memory does not grow with
+// its budget (what `tune --out` uses).
+struct TraceOutput {
+  TraceSink sink;
+  bool keep = true;
+};
+
 // CSV with header `eval,wall_time_s,value,best_so_far,theta_0,...,theta_{n-1}`, one line
 // per row. Numbers are written in the shortest form that reads back to the same double
 // (std::to_chars), independent of the locale. The `gradient` flag is not written.
 void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace);
+// The same CSV in pieces, for streaming: the header for `dimension` coordinates, then rows.
+void write_trace_csv_header(std::ostream& out, Eigen::Index dimension);
+void write_trace_csv_row(std::ostream& out, const TraceRow& row);
 // Same, to a file; throws std::runtime_error if the file cannot be written.
 void write_trace_csv(const std::string& path, const std::vector<TraceRow>& trace);
 

@@ -26,6 +26,7 @@ struct TunerRunOptions {
   int threads = 1;            // for population evaluation (PSO, random search, pagmo); >= 1
   bool validate = true;       // compute Summary::validated after the run (not budgeted)
   ProgressCallback progress;  // optional; at most ~10 calls per second, plus a final one
+  TraceOutput trace_output;   // Summary::trace (default) and/or a streaming sink (trace.hpp)
   // Start point of the tuners that start from one point (TunerInfo::uses_start_point: the
   // local NLopt methods, the Ceres tuners, pagmo's compass search and simulated annealing,
   // restart:*'s first run; NLopt's CRS2, ISRES, ESCH and MLSL evaluate it first); without it
@@ -66,7 +67,7 @@ struct Summary {
   bool has_validated = false;
   ValidatedCost validated;
 
-  std::vector<TraceRow> trace;  // every evaluation, in order
+  std::vector<TraceRow> trace;  // every evaluation, in order (empty if TraceOutput::keep was off)
   // Best-so-far after each iteration of the method (PSO: per swarm iteration incl. the
   // initial swarm; random search: per batch; Ceres: per solver iteration incl. the start,
   // whose entry also counts the start's finite-difference probes; pagmo: per generation
