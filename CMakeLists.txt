@@ -144,6 +144,44 @@ foreach(f ${AUVTUNE_SUITE_FILES})
 endforeach()
 
 # ---------------------------------------------------------------------------------------
+# python/: the `auvtune` Python module (pybind11, numpy), built when pybind11 and Python's
+# headers are found (docs/python.md). The interpreter is the first of $Python3_EXECUTABLE,
+# `python3` on PATH and /usr/bin/python3 that imports numpy (a pyenv python3 first on PATH
+# often lacks it; Debian's python3-numpy is for /usr/bin/python3).
+# ---------------------------------------------------------------------------------------
+set(AUVTUNE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "where `cmake --install` puts the Python module, relative to the prefix")
+if(NOT CMAKE_DISABLE_FIND_PACKAGE_Python3 AND NOT DEFINED Python3_EXECUTABLE)
+  find_program(AUVTUNE_PATH_PYTHON3 python3)
+  foreach(candidate ${AUVTUNE_PATH_PYTHON3} /usr/bin/python3)
+    if(EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import numpy" RESULT_VARIABLE has_numpy OUTPUT_QUIET ERROR_QUIET)
+      if(has_numpy EQUAL 0)
+        set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH "the Python interpreter (one that imports numpy)")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(AUVTUNE_BUILD_PYTHON "Build the auvtune Python module (needs pybind11 and Python's headers)" ${pybind11_FOUND})
+if(AUVTUNE_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "AUVTUNE_BUILD_PYTHON is ON but pybind11 (or Python's headers) was not found")
+  endif()
+  # The installed module finds the installed data by this path from its own folder
+  # (support/data_dir.hpp); both ends are relative to the prefix, so any --prefix works.
+  file(RELATIVE_PATH AUVTUNE_MODULE_DATA_RELPATH "/prefix/${AUVTUNE_PYTHON_INSTALL_DIR}"
+       "/prefix/${CMAKE_INSTALL_DATADIR}/auvtune")
+  target_compile_definitions(auvtune_support PRIVATE AUVTUNE_MODULE_DATA_RELPATH="${AUVTUNE_MODULE_DATA_RELPATH}")
+  add_subdirectory(python)
+endif()
+
+# ---------------------------------------------------------------------------------------
 # Install: libraries, headers, the CLI, the data; an exported auvtune:: package.
 # ---------------------------------------------------------------------------------------
 set(AUVTUNE_LAYERS support paper controllers closed_loop tuners objectives problems experiments reports cli)
@@ -227,4 +265,7 @@ if(AUVTUNE_BUILD_TESTS)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_consumer/run.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR}/tests/install_consumer)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  if(AUVTUNE_BUILD_PYTHON)
+    include(python/tests.cmake)
+  endif()
 endif()

@@ -54,6 +54,7 @@ struct CompareOptions {
   std::string out_dir;  // empty: a new runs/compare-<time>
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
   std::string worker_run, fail_run, crash_run;
+  std::vector<std::string> include;  // run directories of tuners that are not auvtune's
   ScenarioOptions scenario;
 };
 
@@ -164,7 +165,26 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (o.force && mpi.rank() == 0) remove_owned_entries(config.out_dir, kCompareOutputs);
     mpi.barrier();
   }
-  if (o.resume || o.report_only) check_tournament(config);
+  if (o.resume || o.report_only) {
+    check_tournament(config);
+    restore_included_tuners(&config);
+  }
+  // Runs made elsewhere (auvtune.Run): every one checked before any is copied in.
+  for (const std::string& dir : o.include) {
+    RunSpec spec;
+    check_included_run(config, dir, &spec);
+  }
+  if (mpi.rank() == 0)
+    for (const std::string& dir : o.include) include_run(&config, dir);
+  else
+    for (const std::string& dir : o.include) {  // the same tuner list on every rank, no copying
+      RunSpec spec;
+      check_included_run(config, dir, &spec);
+      if (std::find(config.tuners.begin(), config.tuners.end(), spec.tuner) == config.tuners.end())
+        config.tuners.push_back(spec.tuner);
+      if (!is_included(config, spec.tuner)) config.included_tuners.push_back(spec.tuner);
+    }
+  mpi.barrier();
   const std::vector<RunSpec> plan = plan_runs(config);
   // Finished runs are kept; failed ones (recorded in failed.json) are tried again.
   std::vector<RunSpec> pending;
@@ -179,6 +199,7 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
       ++finished;
       continue;
     }
+    if (is_included(config, r.tuner)) continue;  // never run here: missing in the report if not included
     if (state == RunState::kFailed) ++failed_before;
     pending.push_back(r);
   }
@@ -244,6 +265,10 @@ void add_compare_command(CLI::App& app) {
   cmd->add_flag("--force", opt->force, "start the tournament in --out again: remove what compare wrote there first");
   cmd->add_flag("--report-only", opt->report_only, "run nothing; rebuild tables, plots and compare.md from disk");
   cmd->add_flag("--no-plots", opt->no_plots, "skip the PNGs");
+  cmd->add_option("--include", opt->include,
+                  "a run directory of an optimiser that is not auvtune's (auvtune.Run in Python, docs/python.md), "
+                  "made with this tournament's scenario and budget; copied into --out and ranked with the tuners "
+                  "(repeatable)");
   cmd->add_flag("--quiet", opt->quiet, "no progress lines");
   cmd->add_option("--worker-run", opt->worker_run)->group("");  // internal: one run in a worker process
   cmd->add_option("--fail-run", opt->fail_run)->group("");      // test hook: this run throws

@@ -1,5 +1,6 @@
 #include "experiments/compare_plan.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,14 @@ std::string tuner_dir_name(const std::string& tuner) {
   return out;
 }
 
+bool is_included(const CompareConfig& config, const std::string& tuner) {
+  return std::find(config.included_tuners.begin(), config.included_tuners.end(), tuner) != config.included_tuners.end();
+}
+
+bool is_stochastic(const CompareConfig& config, const std::string& tuner) {
+  return is_included(config, tuner) || tuners::tuner_info(tuner).stochastic;
+}
+
 std::filesystem::path run_dir(const CompareConfig& config, const RunSpec& run) {
   return config.out_dir / "runs" / family_name(run.family) / tuner_dir_name(run.tuner) /
          ("seed-" + std::to_string(run.seed));
@@ -36,7 +45,7 @@ std::vector<RunSpec> plan_runs(const CompareConfig& config) {
   for (int seed = 1; seed <= config.seeds; ++seed)
     for (ControllerFamily family : config.controllers)
       for (const std::string& tuner : config.tuners) {
-        const bool deterministic = !tuners::tuner_info(tuner).stochastic;
+        const bool deterministic = !is_stochastic(config, tuner);
         if (deterministic && seed > 1) continue;
         out.push_back({family, tuner, seed, deterministic});
       }
@@ -173,10 +182,73 @@ void write_tournament(const CompareConfig& config) {
   for (ControllerFamily f : config.controllers) controllers.push_back(family_name(f));
   j["controllers"] = controllers;
   j["tuners"] = config.tuners;
+  j["included_tuners"] = config.included_tuners;
   j["seeds"] = config.seeds;
   j["scenario_file"] = config.scenario_file;
   j["overrides"] = config.overrides;
   write_file_atomically(tournament_file(config), j.dump(2) + "\n");
+}
+
+void check_included_run(const CompareConfig& config, const std::filesystem::path& dir, RunSpec* run) {
+  const std::string what = "--include '" + dir.string() + "'";
+  const std::filesystem::path file = dir / "summary.json";
+  if (!std::filesystem::is_regular_file(file) || !std::filesystem::is_regular_file(dir / "trace.csv"))
+    throw std::invalid_argument(what + ": not a run directory (summary.json and trace.csv, as written by auvtune.Run "
+                                "or `tune --out`)");
+  nlohmann::json j;
+  std::uint64_t seed = 0;
+  try {
+    j = nlohmann::json::parse(read_file(file));
+    run->tuner = j.at("tuner").get<std::string>();
+    run->family = parse_family(j.at("controller").get<std::string>());
+    seed = j.at("seed").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(what + ": " + file.string() + " is not a run summary (" + e.what() + ")");
+  }
+  run->deterministic = false;
+  const std::vector<std::string> own = tuners::tuner_names();
+  if (std::find(own.begin(), own.end(), run->tuner) != own.end())
+    throw std::invalid_argument(what + ": tuner '" + run->tuner +
+                                "' is one of auvtune's; compare runs those itself (--tuners)");
+  if (std::find(config.controllers.begin(), config.controllers.end(), run->family) == config.controllers.end())
+    throw std::invalid_argument(what + ": controller '" + family_name(run->family) +
+                                "' is not in this tournament's --controllers");
+  if (seed < 1 || seed > static_cast<std::uint64_t>(config.seeds))
+    throw std::invalid_argument(what + ": seed " + std::to_string(seed) + " is outside this tournament's seeds 1.." +
+                                std::to_string(config.seeds) + " (--seeds)");
+  run->seed = static_cast<int>(seed);
+  const nlohmann::json wanted = run_key_of(config, *run);
+  if (!j.contains("run_key"))
+    throw std::invalid_argument(what + ": " + file.string() + " has no run key");
+  if (j["run_key"] != wanted || j.value("fingerprint", std::string()) != fingerprint(wanted)) {
+    std::string diff = first_difference(j["run_key"], wanted);
+    if (diff.empty()) diff = "fingerprint: " + j.value("fingerprint", std::string()) + " on disk, " + fingerprint(wanted) + " now";
+    throw std::invalid_argument(what + ": the run was made with other settings than this tournament's: " + diff);
+  }
+}
+
+void include_run(CompareConfig* config, const std::filesystem::path& dir) {
+  RunSpec run;
+  check_included_run(*config, dir, &run);
+  StagedDirectory staged(run_dir(*config, run));
+  for (const char* name : {"summary.json", "trace.csv", "best_so_far.csv"})
+    if (std::filesystem::is_regular_file(dir / name))
+      write_file_atomically(staged.path() / name, read_file(dir / name));
+  staged.commit();
+  if (std::find(config->tuners.begin(), config->tuners.end(), run.tuner) == config->tuners.end())
+    config->tuners.push_back(run.tuner);
+  if (!is_included(*config, run.tuner)) config->included_tuners.push_back(run.tuner);
+}
+
+void restore_included_tuners(CompareConfig* config) {
+  const std::filesystem::path file = tournament_file(*config);
+  if (!std::filesystem::exists(file)) return;
+  const nlohmann::json j = nlohmann::json::parse(read_file(file));
+  if (!j.contains("included_tuners")) return;
+  for (const std::string& t : j["included_tuners"].get<std::vector<std::string>>()) {
+    if (std::find(config->tuners.begin(), config->tuners.end(), t) == config->tuners.end()) config->tuners.push_back(t);
+    if (!is_included(*config, t)) config->included_tuners.push_back(t);
+  }
 }
 
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message) {

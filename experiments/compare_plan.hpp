@@ -41,6 +41,10 @@ struct CompareConfig {
   // --report-only runs nothing: it also reads runs made before runs carried a run key
   // (a run with a different key is still refused).
   bool accept_unkeyed_runs = false;
+  // Tuners of config.tuners that are not auvtune's: their runs were made elsewhere (a
+  // Python optimiser through auvtune.Run, docs/python.md) and brought in by `--include`;
+  // compare never runs them, and treats them as stochastic (one run per seed).
+  std::vector<std::string> included_tuners;
   // Test hooks (hidden options): the run "<controller>/<tuner>/<seed>" throws / aborts.
   std::string fail_run, crash_run;
 };
@@ -54,6 +58,25 @@ struct RunSpec {
 };
 
 std::string tuner_dir_name(const std::string& tuner);
+
+// Whether `tuner` came in by --include (CompareConfig::included_tuners).
+bool is_included(const CompareConfig& config, const std::string& tuner);
+// TunerInfo::stochastic for auvtune's tuners, true for included ones.
+bool is_stochastic(const CompareConfig& config, const std::string& tuner);
+
+// `compare --include DIR`: DIR is one run directory (summary.json + trace.csv) of a tuner
+// that is not auvtune's, written by auvtune.Run (or any writer of the same files). Checks
+// that its controller is in the tournament, its seed in 1..seeds, and its run key equal to
+// the one this tournament gives that (controller, tuner, seed) — same scenario, budget and
+// code version — then copies it to its place run_dir(config, run) (staged: whole or not at
+// all, replacing what was there) and adds its tuner to config->tuners and
+// config->included_tuners. Throws std::invalid_argument naming DIR and the offending field.
+void check_included_run(const CompareConfig& config, const std::filesystem::path& dir, RunSpec* run);
+void include_run(CompareConfig* config, const std::filesystem::path& dir);
+
+// --resume / --report-only: the included tuners that DIR/compare.json records, added to
+// config->tuners and config->included_tuners (their runs are already in DIR/runs).
+void restore_included_tuners(CompareConfig* config);
 std::filesystem::path run_dir(const CompareConfig& config, const RunSpec& run);
 
 // Every run of the tournament in a fixed order: seed-major (seed 1 of every controller and

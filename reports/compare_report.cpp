@@ -107,7 +107,7 @@ ControllerRuns load_controller_runs(const CompareConfig& config, ControllerFamil
     TunerData d;
     d.name = t;
     d.dir = tuner_dir_name(t);
-    d.deterministic = !tuners::tuner_info(t).stochastic;
+    d.deterministic = !is_stochastic(config, t);
     for (const RunSpec& s : plan) {
       if (s.family != family || s.tuner != t) continue;
       ++d.planned;
@@ -889,6 +889,11 @@ void write_setup_markdown(std::ostream& md, const CompareConfig& config, const R
   md << ".\n- Budget: " << config.budget << " objective evaluations per run; seeds 1.." << config.seeds
      << " for stochastic tuners.\n- Tuners:";
   for (const std::string& t : config.tuners) {
+    if (is_included(config, t)) {
+      md << " `" << t << "` (not auvtune's: its runs were made elsewhere, e.g. a Python optimiser through auvtune.Run, "
+            "and brought in with --include);";
+      continue;
+    }
     const tuners::TunerInfo& info = tuners::tuner_info(t);
     md << " `" << t << "`" << (info.stochastic ? "" : " (deterministic: run once, seed 1, the result stands for every seed)")
        << ";";

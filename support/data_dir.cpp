@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#ifndef AUVTUNE_MODULE_DATA_RELPATH
+#define AUVTUNE_MODULE_DATA_RELPATH ""
+#endif
 #ifndef AUVTUNE_INSTALL_DATADIR
 #define AUVTUNE_INSTALL_DATADIR ""
 #endif
@@ -44,6 +47,8 @@ fs::path data_dir() {
   if (!bin.empty()) {
     tried.push_back(bin / "share" / "auvtune");
     tried.push_back(bin.parent_path() / "share" / "auvtune");
+    if (std::string(AUVTUNE_MODULE_DATA_RELPATH).size() > 0)
+      tried.push_back((bin / AUVTUNE_MODULE_DATA_RELPATH).lexically_normal());
   }
   if (std::string(AUVTUNE_INSTALL_DATADIR).size() > 0) tried.emplace_back(AUVTUNE_INSTALL_DATADIR);
   for (const fs::path& dir : tried)
