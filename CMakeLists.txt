@@ -261,9 +261,13 @@ if(AUVTUNE_BUILD_TESTS)
     set_tests_properties(callgrind_regression PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   endif()
   # `cmake --install` into a prefix, then a consumer project built with find_package.
+  set(AUVTUNE_INSTALL_PYTHON_ARGS)  # the installed Python module is checked too, if it is built
+  if(AUVTUNE_BUILD_PYTHON)
+    set(AUVTUNE_INSTALL_PYTHON_ARGS ${Python3_EXECUTABLE} ${AUVTUNE_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME install_consumer
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_consumer/run.sh ${PROJECT_BINARY_DIR}
-                   ${PROJECT_SOURCE_DIR}/tests/install_consumer)
+                   ${PROJECT_SOURCE_DIR}/tests/install_consumer ${AUVTUNE_INSTALL_PYTHON_ARGS})
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
   if(AUVTUNE_BUILD_PYTHON)
     include(python/tests.cmake)

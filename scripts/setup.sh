@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 pkgs=(build-essential cmake pkg-config
       libeigen3-dev libnlopt-cxx-dev libceres-dev libpagmo-dev libbenchmark-dev libbenchmark-tools
       libgtest-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfuzzylite-dev libomp-dev
-      gnuplot-nox valgrind python3 python3-scipy python3-numpy openmpi-bin libopenmpi-dev ccache)
+      gnuplot-nox valgrind python3 python3-scipy python3-numpy
+      python3-dev pybind11-dev python3-pybind11 python3-pytest python3-optuna openmpi-bin libopenmpi-dev ccache)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

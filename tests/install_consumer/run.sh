@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the build tree into a fresh prefix, builds the consumer project against it with
 # find_package(auvtune), runs it from outside both trees, and checks that every family's
-# ITAE sum equals what the installed `auvtune simulate` prints for the same θ.
+# ITAE sum equals what the installed `auvtune simulate` prints for the same θ. With a Python
+# interpreter and the module's install folder (relative to the prefix) as arguments 3 and 4,
+# also imports the installed Python module with only PYTHONPATH set (no AUVTUNE_DATA_DIR)
+# and checks its objective against the installed CLI's.
 set -euo pipefail
-build="$1"; src="$2"
+build="$1"; src="$2"; python="${3:-}"; pydir="${4:-}"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cmake -S "$src" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
@@ -24,3 +27,18 @@ if got != want:
 print(f"{family}: consumer == installed CLI ({got!r})")
 PY
 done <<< "$out"
+if [ -n "$python" ]; then
+  want="$(env -u AUVTUNE_DATA_DIR "$work/prefix/bin/auvtune" simulate --problem paper/smc --params centre --set horizon=2 --json |
+          python3 -c 'import json,sys; print(repr(json.load(sys.stdin)["objective"]))')"
+  env -u AUVTUNE_DATA_DIR PYTHONPATH="$work/prefix/$pydir" "$python" - "$want" "$work/prefix/$pydir" <<'PY'
+import pathlib, sys
+import auvtune
+want, folder = float(sys.argv[1]), pathlib.Path(sys.argv[2]).resolve()
+assert pathlib.Path(auvtune.__file__).resolve().parent == folder, f"imported {auvtune.__file__}, not the installed module"
+p = auvtune.Problem("paper/smc", horizon=2)
+got = p((p.lower_bounds + p.upper_bounds) / 2)
+if got != want:
+    sys.exit(f"installed Python module {got!r} != installed CLI {want!r}")
+print(f"python: installed module == installed CLI ({got!r}), from {auvtune.__file__}")
+PY
+fi
