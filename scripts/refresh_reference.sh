@@ -7,6 +7,7 @@
 #   scripts/refresh_reference.sh compare        # the reference tournament → results/compare
 #   scripts/refresh_reference.sh bench          # scripts/bench.sh → results/bench (benchmark JSON + summary.md)
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
+#   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
 # files were made with; review the result with `git diff --stat results/` before
@@ -18,5 +19,6 @@ case "${1:-}" in
   compare) build/auvtune compare --controllers smc,sta,fsmc --out results/compare --force ;;
   bench) bash scripts/bench.sh --out results/bench --force --no-build ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
-  *) sed -n '2,14p' "$0" >&2; exit 2 ;;
+  python) bash scripts/python_compare.sh --out results/python --force ;;
+  *) sed -n '2,15p' "$0" >&2; exit 2 ;;
 esac
