@@ -88,6 +88,7 @@ void PythonRun::after_call() {
 }
 
 double PythonRun::evaluate(const Eigen::VectorXd& x) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   check_open();
   problem_->check_point(x.data(), x.size(), "x");
   if (budget_->exhausted()) {
@@ -101,6 +102,7 @@ double PythonRun::evaluate(const Eigen::VectorXd& x) {
 }
 
 std::vector<double> PythonRun::evaluate_batch(const std::vector<Eigen::VectorXd>& rows) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   check_open();
   for (std::size_t i = 0; i < rows.size(); ++i)
     problem_->check_point(rows[i].data(), rows[i].size(), "X[" + std::to_string(i) + "]");
@@ -119,6 +121,7 @@ std::vector<double> PythonRun::evaluate_batch(const std::vector<Eigen::VectorXd>
 }
 
 std::string PythonRun::close(bool write) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (closed_) return summary_json_;
   if (budget_->evaluations_used() == 0)
     throw std::runtime_error("auvtune.Run (" + options_.algorithm + "): nothing was evaluated; no run to write");

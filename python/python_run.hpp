@@ -11,6 +11,8 @@
 //   BudgetExhausted; a batch is evaluated whole or not at all.
 // - One "iteration" (Summary::iteration_best_cost) is one call: the best-so-far after each
 //   __call__ or evaluate_batch.
+// - Calls come with the GIL released, so two Python threads may call one run at once: they
+//   are serialised (a mutex), the trace stays in call order.
 // - The summary's termination reason is "budget exhausted" if the budget was spent or a
 //   call was refused, "converged" (the optimiser stopped by itself) otherwise.
 #pragma once
@@ -18,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +79,7 @@ class PythonRun {
   void check_open() const;
   void after_call();
 
+  std::mutex mutex_;  // evaluate, evaluate_batch and close, one at a time
   std::shared_ptr<const PythonProblem> problem_;
   RunOptions options_;
   std::unique_ptr<tuners::EvaluationBudget> budget_;

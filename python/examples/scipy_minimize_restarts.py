@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """scipy.optimize.minimize (Nelder–Mead or Powell) restarted until the budget is spent: the
-first start is the centre of the box, the next ones uniform random points (seeded).
+first start is the centre of the box, the next ones uniform random points (seeded); each
+local run stops at scipy's default tolerances or after --restart-budget evaluations.
 
     PYTHONPATH=build/python python3 python/examples/scipy_minimize_restarts.py --method Nelder-Mead --out runs/py-nm-1
 """
@@ -14,6 +15,7 @@ import _common
 def main() -> None:
     p = _common.parser(__doc__, "")
     p.add_argument("--method", choices=["Nelder-Mead", "Powell"], default="Nelder-Mead")
+    p.add_argument("--restart-budget", type=int, default=200, help="evaluations of one local run at most")
     args = p.parse_args()
     if not args.algorithm:
         args.algorithm = "scipy:" + ("nelder_mead" if args.method == "Nelder-Mead" else "powell") + "_restarts"
@@ -30,8 +32,7 @@ def main() -> None:
         try:
             while run.remaining > 0:
                 minimize(f, x0, method=args.method, bounds=list(zip(lo, hi)),
-                         options={"maxfev": run.remaining, "xatol": 1e-8, "fatol": 1e-10}
-                         if args.method == "Nelder-Mead" else {"maxfev": run.remaining, "xtol": 1e-8, "ftol": 1e-10})
+                         options={"maxfev": min(run.remaining, args.restart_budget)})
                 x0 = rng.uniform(lo, hi)
         except auvtune.BudgetExhausted:
             pass
