@@ -33,6 +33,7 @@ endif()
 
 if(AUVTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_definitions(AUVTUNE_NO_FLATTEN)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -61,9 +61,16 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // ClosedLoop::sample and ClosedLoop::advance) with per-lane bookkeeping of the non-finite
 // exit. `flatten` inlines the whole step (law, model,
 // sin/cos, RK4) into this function so the lane values stay in registers: about 2x faster
-// than leaving the inlining to GCC's size heuristics (BM_BatchChunk).
+// than leaving the inlining to GCC's size heuristics (BM_BatchChunk). The sanitizer build
+// (AUVTUNE_SANITIZE) turns it off: flattened and instrumented, this function takes GCC
+// longer to compile than the rest of the project together.
+#ifdef AUVTUNE_NO_FLATTEN
+#define AUVTUNE_FLATTEN
+#else
+#define AUVTUNE_FLATTEN __attribute__((flatten))
+#endif
 template <int N, template <typename> class Controller, bool kExtras>
-__attribute__((flatten)) void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
+AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
                                                  Indices<double>* out) {
   using L = Lanes<N>;
   using Loop = ClosedLoop<L, Controller, kExtras>;

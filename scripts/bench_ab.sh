@@ -54,6 +54,9 @@ if [ -n "$new" ]; then
   new_sha="$(git rev-parse --verify -q "$new^{commit}")" || { echo "bench_ab: --new: unknown revision '$new'" >&2; exit 2; }
 fi
 work="${AUVTUNE_AB_DIR:-${TMPDIR:-/tmp}/auvtune-ab}"
+# Both trees compile under one base directory, so ccache serves the second build of an
+# unchanged file from the first.
+export CCACHE_BASEDIR="$work"
 mkdir -p "$work"
 
 # build_side LABEL SHA [copy-working-tree] [patch] -> prints the binary's path
