@@ -161,6 +161,25 @@ const std::vector<Field>& schema() {
                           s.fuzzy.centroid_samples = static_cast<int>(std::min(v, 1e9));
                         },
                         [](const Scenario& s) { return static_cast<std::uint64_t>(s.fuzzy.centroid_samples); }));
+    // Scheduler variants of the FSMC (docs/model.md, "Scheduler variants").
+    f.push_back(text("fuzzy.sdot", "FSMC's ṡ input: difference (default) | fixed_lambda | lowpass",
+                     [](Scenario& s, const std::string& v) {
+      std::string names;
+      for (const SdotKindName& e : kSdotKinds) {
+        if (v == e.name) {
+          s.fuzzy.sdot = e.kind;
+          return;
+        }
+        names += std::string(names.empty() ? "'" : ", '") + e.name + "'";
+      }
+      throw std::invalid_argument("must be one of " + names + ", got '" + v + "'");
+    }, [](const Scenario& s) { return std::string(sdot_kind_name(s.fuzzy.sdot)); }));
+    f.push_back(number("fuzzy.sdot_tau", "time constant of the lowpass ṡ (s), > 0; default 0.05",
+                       [](Scenario& s, double v) { s.fuzzy.sdot_tau_s = v; }, [](const Scenario& s) { return s.fuzzy.sdot_tau_s; }));
+    f.push_back(number("fuzzy.lambda_rate_max", "max |dλ/dt| of the scheduled λ (1/s per s); 0 = no limit",
+                       [](Scenario& s, double v) { s.fuzzy.lambda_rate_max = v; }, [](const Scenario& s) { return s.fuzzy.lambda_rate_max; }));
+    f.push_back(number("fuzzy.k_rate_max", "max |dk/dt| of the scheduled k (k's unit per s); 0 = no limit",
+                       [](Scenario& s, double v) { s.fuzzy.k_rate_max = v; }, [](const Scenario& s) { return s.fuzzy.k_rate_max; }));
     return f;
   }();
   return fields;
@@ -299,6 +318,12 @@ void validate_scenario(const Scenario& s) {
     fail(w, "fuzzy.lambda_min " + fmt(s.fuzzy.lambda_lo) + " must be < fuzzy.lambda_max " + fmt(s.fuzzy.lambda_hi));
   if (!(s.fuzzy.k_lo < s.fuzzy.k_hi))
     fail(w, "fuzzy.k_min " + fmt(s.fuzzy.k_lo) + " must be < fuzzy.k_max " + fmt(s.fuzzy.k_hi));
+  if (!(s.fuzzy.sdot_tau_s > 0))
+    fail(w, "fuzzy.sdot_tau must be > 0, got " + fmt(s.fuzzy.sdot_tau_s));
+  if (!(s.fuzzy.lambda_rate_max >= 0))
+    fail(w, "fuzzy.lambda_rate_max must be >= 0, got " + fmt(s.fuzzy.lambda_rate_max));
+  if (!(s.fuzzy.k_rate_max >= 0))
+    fail(w, "fuzzy.k_rate_max must be >= 0, got " + fmt(s.fuzzy.k_rate_max));
   if (s.fuzzy.centroid_samples < 2 || s.fuzzy.centroid_samples > 10000000)
     fail(w, "fuzzy.centroid_samples must be in [2, 10^7], got " + std::to_string(s.fuzzy.centroid_samples));
 }

@@ -15,6 +15,13 @@ enum class SurfaceKind {
 
 enum class CentroidKind { kExact, kSampled };
 
+// How the FSMC estimates the scheduler's input ṡ (docs/model.md, "Scheduler variants").
+enum class SdotKind {
+  kDifference,   // backward difference of s built with the λ in force (the paper's reading)
+  kFixedLambda,  // backward difference of s̄ = ė + λ̄e, λ̄ = the middle λ peak (fixed per rollout)
+  kLowpass,      // the backward difference of kDifference through a first-order low-pass
+};
+
 // Fuzzy gain scheduler settings of the FSMC (docs/model.md).
 struct FuzzySettings {
   Vec3<double> s_range = Vec3<double>(5.0, 30.0, 2.0);       // S: normalises |s|
@@ -23,7 +30,27 @@ struct FuzzySettings {
   double k_lo = 0.1, k_hi = 150.0;           // output universe of k
   CentroidKind centroid = CentroidKind::kExact;
   int centroid_samples = 101;  // for CentroidKind::kSampled (MATLAB's default)
+  SdotKind sdot = SdotKind::kDifference;
+  double sdot_tau_s = 0.05;      // time constant of the kLowpass filter (s), > 0
+  double lambda_rate_max = 0.0;  // max |dλ/dt| of the scheduled λ (1/s per s); 0 = no limit
+  double k_rate_max = 0.0;       // max |dk/dt| of the scheduled k (k's unit per s); 0 = no limit
+  bool is_default_scheduler() const {
+    return sdot == SdotKind::kDifference && sdot_tau_s == 0.05 && lambda_rate_max == 0.0 && k_rate_max == 0.0;
+  }
 };
+
+// The names of the ṡ estimators as the scenario key fuzzy.sdot takes them.
+struct SdotKindName {
+  SdotKind kind;
+  const char* name;
+};
+inline constexpr SdotKindName kSdotKinds[] = {
+    {SdotKind::kDifference, "difference"}, {SdotKind::kFixedLambda, "fixed_lambda"}, {SdotKind::kLowpass, "lowpass"}};
+inline const char* sdot_kind_name(SdotKind kind) {
+  for (const SdotKindName& e : kSdotKinds)
+    if (e.kind == kind) return e.name;
+  return "unknown";
+}
 
 struct ControllerSettings {
   AuvParameters model;  // what model-based control inverts (the nominal vehicle)

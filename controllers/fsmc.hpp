@@ -4,10 +4,20 @@
 //   s_i(t_n) = ė_i + λ_i e_i  with the λ in force (at n = 0: the Med peak of λ_i)
 //   ṡ_i ≈ (s_i(t_n) − s_i(t_{n−1})) / h   (0 at n = 0)
 //   a = min(|s_i| / S_i, 1),  b = min(|ṡ_i| / Ṡ_i, 1)  →  (λ_i, k_i) = scheduler(a, b; Θ)
+// Scheduler variants (FuzzySettings::sdot, lambda_rate_max, k_rate_max; docs/model.md):
+//   difference    ṡ as above (default);
+//   fixed_lambda  ṡ from s̄_i = ė_i + λ̄_i e_i, λ̄_i = the middle λ peak, so the scheduler's
+//                 own Δλ does not enter ṡ (a and the law still use the λ in force);
+//   lowpass       ṡ_f ← ṡ_f + α (ṡ − ṡ_f), α = 1 − exp(−h/τ), ṡ_f = 0 at n = 0;
+//   rate limits   λ_n = λ_{n−1} + clamp(λ* − λ_{n−1}, ±r_λ h), the same for k.
+// The scheduler's memory (s_{n−1}, ṡ_f, the gains in force) is discrete state held between
+// control samples and updated in begin_step, not ODE state: kStates stays 0, so the lanes
+// and Jet instantiations carry it as plain members.
 // θ = Θ (18): [λ_x^{L,M,H}, λ_y^{L,M,H}, λ_ψ^{L,M,H}, k_x^{L,M,H}, k_y^{L,M,H}, k_ψ^{L,M,H}].
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "controllers/controller.hpp"
@@ -56,7 +66,10 @@ class Fsmc {
       : model_(settings.model),
         fuzzy_(settings.fuzzy),
         boundary_layer_(settings.boundary_layer),
-        inv_h_(1.0 / settings.step_s) {
+        inv_h_(1.0 / settings.step_s),
+        lowpass_alpha_(1.0 - std::exp(-settings.step_s / settings.fuzzy.sdot_tau_s)),
+        lambda_step_max_(settings.fuzzy.lambda_rate_max * settings.step_s),
+        k_step_max_(settings.fuzzy.k_rate_max * settings.step_s) {
     for (int c = 0; c < 3; ++c)
       for (int t = 0; t < 3; ++t) {
         lambda_peaks_[c][t] = theta[3 * c + t];
@@ -70,6 +83,7 @@ class Fsmc {
       lambda_[c] = lambda_peaks_[c][1];  // the Med peak (after clamping and sorting)
       k_[c] = k_peaks_[c][1];
       s_prev_[c] = S(0.0);
+      sdot_filtered_[c] = S(0.0);
     }
   }
 
@@ -80,13 +94,12 @@ class Fsmc {
     const TrackingError<S> err = TrackingError<S>::from(p);
     for (int c = 0; c < 3; ++c) {
       const S s = err.e_dot[c] + lambda_[c] * err.e[c];
-      const S s_dot = first_step_ ? S(0.0) : (s - s_prev_[c]) * S(inv_h_);
-      s_prev_[c] = s;
+      const S s_dot = estimate_sdot(c, s, err);
       const S a = min1(abs_of(s) * S(inv_s_range_[c]));
       const S b = min1(abs_of(s_dot) * S(inv_sdot_range_[c]));
       const ChannelSchedule<S> g = fsmc_schedule(a, b, lambda_peaks_[c], k_peaks_[c], fuzzy_);
-      lambda_[c] = g.lambda;
-      k_[c] = g.k;
+      lambda_[c] = lambda_step_max_ > 0.0 ? rate_limited(lambda_[c], g.lambda, lambda_step_max_) : g.lambda;
+      k_[c] = k_step_max_ > 0.0 ? rate_limited(k_[c], g.k, k_step_max_) : g.k;
     }
     first_step_ = false;
   }
@@ -105,14 +118,36 @@ class Fsmc {
 
  private:
   static S min1(const S& x) { return fuzzy_detail::min_(x, S(1.0)); }
+  static S rate_limited(const S& in_force, const S& scheduled, double step_max) {
+    return in_force + fuzzy_detail::clamp_(scheduled - in_force, S(-step_max), S(step_max));
+  }
+
+  // The scheduler's ṡ input of channel c at this step (updates the held state).
+  S estimate_sdot(int c, const S& s, const TrackingError<S>& err) {
+    if (fuzzy_.sdot == SdotKind::kFixedLambda) {
+      const S s_fixed = err.e_dot[c] + lambda_peaks_[c][1] * err.e[c];
+      const S d = first_step_ ? S(0.0) : (s_fixed - s_prev_[c]) * S(inv_h_);
+      s_prev_[c] = s_fixed;
+      return d;
+    }
+    const S d = first_step_ ? S(0.0) : (s - s_prev_[c]) * S(inv_h_);
+    s_prev_[c] = s;
+    if (fuzzy_.sdot == SdotKind::kLowpass) {
+      sdot_filtered_[c] = sdot_filtered_[c] + S(lowpass_alpha_) * (d - sdot_filtered_[c]);
+      return sdot_filtered_[c];
+    }
+    return d;
+  }
 
   AuvModel model_;
   FuzzySettings fuzzy_;
   double boundary_layer_;
   double inv_h_;
+  double lowpass_alpha_;                  // α of the lowpass ṡ (SdotKind::kLowpass)
+  double lambda_step_max_, k_step_max_;   // rate limits × control interval; 0 = off
   double inv_s_range_[3], inv_sdot_range_[3];
   std::array<std::array<S, 3>, 3> lambda_peaks_, k_peaks_;
-  Vec3<S> lambda_, k_, s_prev_;
+  Vec3<S> lambda_, k_, s_prev_, sdot_filtered_;
   bool first_step_ = true;
 };
 

@@ -28,6 +28,7 @@
 #include "experiments/tuning_run.hpp"
 #include "objectives/auv_objective.hpp"
 #include "closed_loop/scenario_file.hpp"
+#include "closed_loop/limit_cycle.hpp"
 
 namespace auvtune {
 
@@ -80,6 +81,20 @@ const std::vector<ReproductionSet>& reproduction_sets() {
   return sets;
 }
 
+const std::vector<SchedulerVariant>& scheduler_variants() {
+  static const std::vector<SchedulerVariant> variants = {
+      {"difference", "ṡ = backward difference of s built with the λ in force (today's default)",
+       {"fuzzy.sdot=difference", "fuzzy.lambda_rate_max=0", "fuzzy.k_rate_max=0"}},
+      {"fixed_lambda", "ṡ = backward difference of ė + λ̄e, λ̄ = the middle λ peak",
+       {"fuzzy.sdot=fixed_lambda", "fuzzy.lambda_rate_max=0", "fuzzy.k_rate_max=0"}},
+      {"lowpass", "ṡ = the backward difference through a first-order low-pass, τ = 50 ms",
+       {"fuzzy.sdot=lowpass", "fuzzy.sdot_tau=0.05", "fuzzy.lambda_rate_max=0", "fuzzy.k_rate_max=0"}},
+      {"rate_limit", "backward-difference ṡ, |dλ/dt| ≤ 20 /s², |dk/dt| ≤ 300 /s",
+       {"fuzzy.sdot=difference", "fuzzy.lambda_rate_max=20", "fuzzy.k_rate_max=300"}},
+  };
+  return variants;
+}
+
 const std::vector<double>& robustness_levels() {
   static const std::vector<double> levels = {10, 20, 40, 60, 80, 100};
   return levels;
@@ -101,7 +116,7 @@ const char* kBaselineColumns[3] = {"SMC", "SMC-PSO", "STA-PSO"};
 const std::vector<std::string> kReproduceOutputs = {
     "run.json", "reproduction.md", "table4.csv", "sets.csv", "improvements.csv", "horizon_20s.csv",
     "step_refinement.csv", "integral_surface.csv", "bounds_check.csv", "robustness_runs.csv",
-    "robustness_summary.csv", "fig05_pso_convergence.csv", "tuning", "params", "traces", "robust_paths", "figures"};
+    "robustness_summary.csv", "fig05_pso_convergence.csv", "scheduler_study.csv", "tuning", "params", "traces", "robust_paths", "figures"};
 
 const double kStepStudy_s[4] = {1e-3, 5e-4, 1e-4, 1e-5};  // docs/paper_discrepancies.md, observed property
 
@@ -203,8 +218,9 @@ TuningRequest tuning_request(const ReproduceOptions& o, const Scenario& scenario
 // With --resume, the finished tuning of DIR/tuning/<controller>-pso made with the same run
 // key (experiments/run_store.hpp); std::nullopt if there is none or it is unreadable (said
 // on stderr: it is run again). One made with other settings is refused (exit 2).
-std::optional<json> reusable_tuning(const ReproduceOptions& o, const TuningRequest& r) {
-  const fs::path dir = o.out_dir / "tuning" / tuning_dir_name(r.family);
+std::optional<json> reusable_tuning(const ReproduceOptions& o, const TuningRequest& r,
+                                   const std::string& dir_name = std::string()) {
+  const fs::path dir = o.out_dir / "tuning" / (dir_name.empty() ? tuning_dir_name(r.family) : dir_name);
   const fs::path summary_path = dir / "summary.json";
   if (!o.resume || !fs::exists(summary_path)) return std::nullopt;
   json j;
@@ -226,10 +242,11 @@ std::optional<json> reusable_tuning(const ReproduceOptions& o, const TuningReque
 }
 
 // One PSO tuning, written as a whole directory (summary.json + trace.csv).
-json tune(const ReproduceOptions& o, const TuningRequest& r) {
-  const ProgressLine progress(family_label(r.family) + " (pso " + std::to_string(r.budget) + " evals)", o.quiet);
+json tune(const ReproduceOptions& o, const TuningRequest& r, const std::string& dir_name = std::string()) {
+  const std::string name = dir_name.empty() ? tuning_dir_name(r.family) : dir_name;
+  const ProgressLine progress(name + " (pso " + std::to_string(r.budget) + " evals)", o.quiet);
   const tuners::Summary s = run_tuning(r, progress.callback());
-  StagedDirectory staged(o.out_dir / "tuning" / tuning_dir_name(r.family));
+  StagedDirectory staged(o.out_dir / "tuning" / name);
   write_tuning_outputs(staged.path(), s, r);
   staged.commit();
   return summary_to_json(s, r);
@@ -314,6 +331,105 @@ std::string g7(double x) {
 
 double rel_dev(double ours, double paper) { return paper != 0 ? (ours - paper) / paper : std::nan(""); }
 double improvement_pct(double baseline, double fsmc) { return 100.0 * (baseline - fsmc) / baseline; }
+
+// The FSMC scheduler study (docs/model.md, "Scheduler variants"): each variant re-tuned by
+// the same PSO (settings, budget, seed) as FSMC-PSO, then the committed-style θ of
+// FSMC-PSO and the re-tuned θ rolled out under the variant with a trace at every step:
+// ITAE sum, chattering, and the limit-cycle statistics of the first 2 s.
+void run_scheduler_study(const ReproduceOptions& o, const Scenario& scenario, const json& fsmc_tuning,
+                         const Log& log, json* info) {
+  constexpr double kEarly_s = 2.0;
+  const ControllerFamily fsmc = parse_family("fsmc");
+  const fs::path out = o.out_dir;
+  const std::vector<SchedulerVariant>& variants = scheduler_variants();
+  const int n = static_cast<int>(variants.size());
+  std::vector<Scenario> sc(n, scenario);
+  std::vector<std::string> dirs(n);
+  std::vector<std::optional<json>> reusable(n);
+  for (int i = 0; i < n; ++i) {
+    apply_scenario_overrides(&sc[i], variants[i].overrides);
+    if (scenario_to_json(sc[i]) == scenario_to_json(scenario)) {
+      dirs[i] = tuning_dir_name(fsmc);  // today's scheduler: the FSMC-PSO tuning itself
+      continue;
+    }
+    dirs[i] = tuning_dir_name(fsmc) + "-" + variants[i].id;
+    reusable[i] = reusable_tuning(o, tuning_request(o, sc[i], fsmc), dirs[i]);  // refused before any tuning
+  }
+  std::vector<json> tuned(n);
+  json reused = json::array(), wall = json::object();
+  for (int i = 0; i < n; ++i) {
+    if (dirs[i] == tuning_dir_name(fsmc)) {
+      tuned[i] = fsmc_tuning;
+    } else if (reusable[i]) {
+      tuned[i] = *reusable[i];
+      reused.push_back(dirs[i]);
+    } else {
+      log.stage("PSO tuning of FSMC-PSO with the " + variants[i].id + " scheduler (" +
+                std::to_string(o.effective_budget()) + " evaluations)");
+      tuned[i] = tune(o, tuning_request(o, sc[i], fsmc), dirs[i]);
+    }
+    wall[variants[i].id] = tuned[i]["wall_time_s"];
+  }
+
+  // Rollouts: variant i with θ of FSMC-PSO (job 2i) and with its own re-tuned θ (job 2i + 1).
+  struct Row {
+    Indices<double> indices;
+    LimitCycleStats whole, early;
+  };
+  const Eigen::VectorXd theta_fsmc_pso = from_json(fsmc_tuning["params"]);
+  std::vector<Row> rows(2 * n);
+  parallel_for(2 * n, o.threads, [&](int job) {
+    const int i = job / 2;
+    const bool retuned = job % 2 == 1;
+    Trace trace;
+    rows[job].indices = simulate(fsmc, sc[i], retuned ? from_json(tuned[i]["params"]) : theta_fsmc_pso, &trace, 1);
+    rows[job].whole = limit_cycle_stats(trace, kEarly_s);
+    const Trace early = window(trace, 0.0, kEarly_s);
+    rows[job].early = limit_cycle_stats(early, kEarly_s);
+    write_file_atomically(out / "traces" / ("scheduler_" + variants[i].id + (retuned ? "" : "_fsmc-pso") + ".csv"),
+                          trace_to_csv(early));
+  });
+
+  std::vector<std::string> header = {"variant", "overrides", "theta", "tuning_dir", "itae_sum",
+                                     "found_cost", "chattering_N", "chattering_first_2s_N",
+                                     "chattering_first_2s_fraction"};
+  for (int c = 0; c < 3; ++c) {
+    const std::string ch = channel_name(c);
+    for (const char* col : {"s_flips_per_s_", "s_flips_per_s_first_2s_", "dlambda_mean_first_2s_",
+                            "dlambda_max_first_2s_", "dlambda_alternation_first_2s_", "dk_mean_first_2s_",
+                            "dk_max_first_2s_"})
+      header.push_back(col + ch);
+  }
+  CsvWriter w(header);
+  for (int job = 0; job < 2 * n; ++job) {
+    const int i = job / 2;
+    const bool retuned = job % 2 == 1;
+    const Row& r = rows[job];
+    std::string overrides;
+    for (const std::string& a : variants[i].overrides) overrides += (overrides.empty() ? "" : " ") + a;
+    std::vector<std::string> cells = {variants[i].id, overrides,
+                                      retuned ? "retuned" : "fsmc-pso", retuned ? "tuning/" + dirs[i] : "tuning/fsmc-pso",
+                                      num(r.indices.objective),
+                                      retuned ? num(tuned[i]["best_cost"].get<double>()) : std::string(),
+                                      num(r.indices.chattering), num(r.whole.chattering_early_N),
+                                      num(r.whole.chattering_early_fraction)};
+    for (int c = 0; c < 3; ++c) {
+      const ChannelLimitCycle& e = r.early.channel[c];
+      for (double x : {r.whole.channel[c].surface_sign_flips_per_s, e.surface_sign_flips_per_s, e.lambda_step_mean,
+                       e.lambda_step_max, e.lambda_step_alternation, e.k_step_mean, e.k_step_max})
+        cells.push_back(num(x));
+    }
+    w.row(cells);
+  }
+  w.write(out / "scheduler_study.csv");
+
+  json v = json::array();
+  for (int i = 0; i < n; ++i)
+    v.push_back({{"id", variants[i].id}, {"description", variants[i].description},
+                 {"overrides", variants[i].overrides}, {"tuning_dir", "tuning/" + dirs[i]}});
+  (*info)["scheduler_study"] = {{"variants", v}, {"reused_tunings", reused}, {"tuning_wall_time_s", wall},
+                                {"early_s", kEarly_s}};
+}
 
 void run_study(const ReproduceOptions& o, json* run_info) {
   const Log log(o.quiet);
@@ -637,6 +753,11 @@ void run_study(const ReproduceOptions& o, json* run_info) {
   }
 
   json& ri = *run_info;
+  {
+    Stopwatch sw;
+    run_scheduler_study(o, scenario, tunings["fsmc"], log, &ri);
+    stages["scheduler_study"] = sw.seconds();
+  }
   ri["format"] = 1;
   ri["command_line"] = o.command_line;
   ri["quick"] = o.quick;

@@ -55,6 +55,16 @@ struct ReproductionSet {
 };
 const std::vector<ReproductionSet>& reproduction_sets();
 
+// One FSMC scheduler variant of the scheduler study (docs/model.md, "Scheduler variants"):
+// scenario overrides applied on top of the reproduction's scenario. Each variant sets every
+// scheduler key, so the variants do not inherit a --set fuzzy.sdot of the user.
+struct SchedulerVariant {
+  std::string id;           // "difference", ...; traces/scheduler_<id>*.csv, tuning/fsmc-pso-<id>
+  std::string description;  // one line for the report
+  std::vector<std::string> overrides;
+};
+const std::vector<SchedulerVariant>& scheduler_variants();
+
 // The robustness study's disturbance levels d1..d6 (docs/model.md), N or N·m per unit normal.
 const std::vector<double>& robustness_levels();
 

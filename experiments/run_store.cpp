@@ -80,6 +80,11 @@ json scenario_to_json(const Scenario& s) {
                 {"k_universe", {s.fuzzy.k_lo, s.fuzzy.k_hi}},
                 {"centroid", s.fuzzy.centroid == CentroidKind::kExact ? "exact" : "sampled"},
                 {"centroid_samples", s.fuzzy.centroid_samples}};
+  // Only a non-default scheduler is named, so the run keys of runs made with today's
+  // scheduler (the committed references) stay what they were.
+  if (!s.fuzzy.is_default_scheduler())
+    j["fuzzy"]["scheduler"] = {{"sdot", sdot_kind_name(s.fuzzy.sdot)}, {"sdot_tau_s", s.fuzzy.sdot_tau_s},
+                               {"lambda_rate_max", s.fuzzy.lambda_rate_max}, {"k_rate_max", s.fuzzy.k_rate_max}};
   return j;
 }
 

@@ -1122,17 +1122,107 @@ void write_inconsistencies(std::ostream& md, const Data& d, const std::vector<Fi
   write_own_table_item(md, in_paper_table4, slips);
 }
 
+// ---- 9. FSMC scheduler variants (beyond the paper)
+
+// The scheduler study (experiments/reproduce_run.cpp: scheduler_study.csv,
+// traces/scheduler_*.csv, run.json "scheduler_study"); absent in runs made before it.
+bool has_scheduler_study(const fs::path& dir) {
+  return fs::exists(dir / "scheduler_study.csv") && fs::exists(dir / "run.json");
+}
+
+std::vector<Figure> render_scheduler_figures(const fs::path& dir, const json& run, bool render) {
+  std::vector<Figure> figs;
+  if (!has_scheduler_study(dir) || !run.contains("scheduler_study")) return figs;
+  const json& variants = run["scheduler_study"]["variants"];
+  const char* colors[5] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
+  const std::string head = "set termoption noenhanced\nset grid lc rgb '#dddddd'\nset xlabel 't (s)'\n";
+  auto panel = [&](const std::string& column, const std::string& suffix, bool titles) {
+    std::string s = "plot ";
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const std::string id = variants[i]["id"].get<std::string>();
+      s += std::string(i ? ", " : "") + "'../traces/scheduler_" + id + suffix + ".csv' using 't_s':'" + column +
+           "' with lines lw 1.2 lc rgb '" + colors[i % 5] + "'" + (titles ? " title '" + id + "'" : " notitle");
+    }
+    return s + "\n";
+  };
+  auto add = [&](const std::string& name, const std::string& caption, const std::string& script) {
+    if (render) render_png(dir / "figures" / (name + ".png"), head + script, 1100, 900);
+    figs.push_back({"figures/" + name + ".png", caption});
+  };
+  const double T = run["scenario"]["horizon_s"].get<double>();
+  const double z0 = std::min(0.69, 0.5 * std::min(T, 2.0)), z1 = std::min(z0 + 0.04, std::min(T, 2.0));
+  std::string zoom = "set multiplot layout 3,1 title 'FSMC-PSO parameters under each scheduler, " + fmt("%.3f", z0) +
+                     fmt("-%.3f s'\n", z1) + fmt("set xrange [%g:", z0) + fmt("%g]\nset key outside right\n", z1);
+  zoom += "set ylabel 'lambda_y'\n" + panel("lambda_y", "_fsmc-pso", true);
+  zoom += "set ylabel 'k_y'\n" + panel("k_y", "_fsmc-pso", true);
+  zoom += "set ylabel 's_y'\n" + panel("s_y", "_fsmc-pso", true) + "unset multiplot";
+  add("scheduler_gains_zoom",
+      "λ_y, k_y and s_y at every step with the FSMC-PSO parameters under each scheduler variant "
+      "(data: traces/scheduler_*_fsmc-pso.csv)",
+      zoom);
+  std::string whole = "set multiplot layout 2,1 title 'each scheduler with its own re-tuned parameters, first 2 s'\n"
+                      "set key outside right\n";
+  whole += "set ylabel 'lambda_y'\n" + panel("lambda_y", "", true);
+  whole += "set ylabel 'k_y'\n" + panel("k_y", "", true) + "unset multiplot";
+  add("scheduler_gains", "λ_y and k_y at every step over the first 2 s, each scheduler variant with its own PSO "
+                         "re-tuned parameters (data: traces/scheduler_*.csv)",
+      whole);
+  return figs;
+}
+
+void write_scheduler_study(std::ostream& md, const fs::path& dir, const json& run, const std::vector<Figure>& figs) {
+  md << "## 9. FSMC scheduler variants (beyond the paper)\n\n";
+  if (!has_scheduler_study(dir) || !run.contains("scheduler_study")) {
+    md << "Not part of this run (made before the scheduler study existed).\n\n";
+    return;
+  }
+  const CsvTable t = CsvTable::read(dir / "scheduler_study.csv");
+  const json& study = run["scheduler_study"];
+  md << "The FSMC builds s with the λ in force and schedules λ from s and from ṡ, a backward difference of s; a "
+        "change of λ therefore enters ṡ as Δλ·e/h, which can drive a period-2 cycle of the gains "
+        "(docs/model.md, \"Scheduler variants\"). Each variant below was re-tuned by the same PSO as FSMC-PSO "
+        "(same settings, budget, seed); `difference` is the scheduler of every other section of this report. "
+        "Statistics over the first " << fmt("%g", study["early_s"].get<double>())
+     << " s at every step: sign changes of s_y per second, mean and largest |Δλ_y| per step, the fraction of "
+        "consecutive λ_y moves that reverse direction, and the share of the chattering index that falls in "
+        "those first seconds.\n\n";
+  for (const json& v : study["variants"])
+    md << "- `" << v["id"].get<std::string>() << "`: " << v["description"].get<std::string>() << " (`--set "
+       << [&] {
+            std::string s;
+            for (const json& a : v["overrides"]) s += (s.empty() ? "" : " --set ") + a.get<std::string>();
+            return s;
+          }()
+       << "`; tuning in `" << v["tuning_dir"].get<std::string>() << "`)\n";
+  md << "\n| scheduler | θ | ITAE sum | chattering (N) | share in first 2 s | s_y flips/s (first 2 s) | "
+        "mean abs Δλ_y | max abs Δλ_y | λ_y reversals | max abs Δk_y |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < t.size(); ++r)
+    md << "| " << t.cell(r, "variant") << " | " << (t.cell(r, "theta") == "retuned" ? "re-tuned" : "FSMC-PSO")
+       << " | " << f4(t.number(r, "itae_sum")) << " | " << fmt("%.4g", t.number(r, "chattering_N")) << " | "
+       << fmt("%.1f %%", 100.0 * t.number(r, "chattering_first_2s_fraction")) << " | "
+       << fmt("%.0f", t.number(r, "s_flips_per_s_first_2s_y")) << " | "
+       << fmt("%.3g", t.number(r, "dlambda_mean_first_2s_y")) << " | "
+       << fmt("%.3g", t.number(r, "dlambda_max_first_2s_y")) << " | "
+       << fmt("%.0f %%", 100.0 * t.number(r, "dlambda_alternation_first_2s_y")) << " | "
+       << fmt("%.3g", t.number(r, "dk_max_first_2s_y")) << " |\n";
+  md << "\nThe default scheduler is unchanged in this version (the committed references were tuned with "
+        "`difference`); docs/model.md states which variant is recommended as the next default and why. All "
+        "channels and columns: `scheduler_study.csv`.\n\n";
+  for (const char* f : {"scheduler_gains_zoom", "scheduler_gains"}) md << figure_md(figs, f);
+}
+
 // ---- 9. Files
 
 void write_files(std::ostream& md) {
-  md << "## 9. Files\n\n";
+  md << "## 10. Files\n\n";
   md << "- `run.json` — settings, scenario, stage times, machine\n";
   md << "- `params/*.json` — every parameter set (simulate --params)\n";
   md << "- `tuning/{smc,sta,fsmc}-pso/summary.json`, `trace.csv` — the PSO runs (`--resume` reuses a run whose "
         "summary.json has the same run key; `--force` replaces them)\n";
   md << "- `table4.csv`, `sets.csv`, `improvements.csv`, `horizon_20s.csv`, `step_refinement.csv`, "
         "`integral_surface.csv`, `bounds_check.csv`, `robustness_runs.csv`, `robustness_summary.csv`, "
-        "`fig05_pso_convergence.csv`\n";
+        "`fig05_pso_convergence.csv`, `scheduler_study.csv`\n";
   md << "- `traces/*.csv`, `robust_paths/*.csv` — the data of the figures; `figures/*.png` with their gnuplot "
         "scripts `figures/*.gp`\n";
 }
@@ -1150,6 +1240,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   write_pso_runs(md, d, figs);
   write_time_responses(md, d, figs);
   write_inconsistencies(md, d, figs, in_paper_table4, slips);
+  write_scheduler_study(md, d.dir, d.run, figs);
   write_files(md);
   write_file_atomically(d.dir / "reproduction.md", md.str());
 }
@@ -1158,7 +1249,8 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
 
 void build_reproduction_report(const fs::path& dir, bool render_plots) {
   const Data d = load(dir);
-  const std::vector<Figure> figs = render_figures(d, render_plots);
+  std::vector<Figure> figs = render_figures(d, render_plots);
+  for (Figure& f : render_scheduler_figures(dir, d.run, render_plots)) figs.push_back(std::move(f));
   build_markdown(d, figs);
 }
 

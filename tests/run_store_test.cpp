@@ -47,6 +47,11 @@ std::vector<Mutation> mutations() {
       {"k_hi", [](Scenario& s) { s.fuzzy.k_hi = 140.0; }},
       {"centroid", [](Scenario& s) { s.fuzzy.centroid = CentroidKind::kSampled; }},
       {"centroid_samples", [](Scenario& s) { s.fuzzy.centroid_samples = 1001; }},
+      {"sdot", [](Scenario& s) { s.fuzzy.sdot = SdotKind::kFixedLambda; }},
+      {"sdot lowpass", [](Scenario& s) { s.fuzzy.sdot = SdotKind::kLowpass; }},
+      {"sdot_tau", [](Scenario& s) { s.fuzzy.sdot_tau_s = 0.02; }},
+      {"lambda_rate_max", [](Scenario& s) { s.fuzzy.lambda_rate_max = 20.0; }},
+      {"k_rate_max", [](Scenario& s) { s.fuzzy.k_rate_max = 300.0; }},
   };
   for (int i = 0; i < 3; ++i) {
     m.push_back({"pose0", [i](Scenario& s) { s.pose0[i] += 1.0 / 3.0; }});
