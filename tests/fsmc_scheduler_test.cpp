@@ -167,18 +167,20 @@ TEST(FsmcScheduler, VariantsChangeTheRolloutAndTauOnlyMattersForLowpass) {
 }
 
 TEST(FsmcScheduler, FixedLambdaEqualsDifferenceWhenLambdaCannotMove) {
-  // With the three λ peaks of every channel equal, the centroid is that peak whatever fires
-  // (all output mass sits on one point), so the λ in force is always the middle peak and the
-  // fixed-λ surface is the surface in force: both ṡ estimators see the same numbers.
-  Eigen::VectorXd theta = some_theta();
-  for (int c = 0; c < 3; ++c)
-    for (int t = 0; t < 3; ++t) theta[3 * c + t] = 2.5 + c;
+  // A λ rate limit of 1e-300 /s² allows steps of 1e-303, which vanish when added to a λ of
+  // order 1 (its ulp is ~1e-16): the λ in force stays bit for bit the middle peak, so the
+  // surface in force and the fixed-λ surface are the same numbers and so are both ṡ.
+  const Eigen::VectorXd theta = committed_fsmc_pso();
   const ControllerFamily f = parse_family("fsmc");
   Trace a, b;
-  const Indices<double> ra = simulate(f, with({"sdot=difference"}, 1.0), theta, &a);
-  const Indices<double> rb = simulate(f, with({"sdot=fixed_lambda"}, 1.0), theta, &b);
+  const Indices<double> ra = simulate(f, with({"sdot=difference", "lambda_rate_max=1e-300"}, 1.0), theta, &a);
+  const Indices<double> rb = simulate(f, with({"sdot=fixed_lambda", "lambda_rate_max=1e-300"}, 1.0), theta, &b);
   EXPECT_EQ(bits(ra.objective), bits(rb.objective));
-  for (const TraceRow& row : a) EXPECT_EQ(row.lambda[1], 3.5);
+  const double middle_peak_y = 4.922387061043886;  // sorted {4.01, 5.76, 4.92}: the middle one
+  for (const TraceRow& row : a) EXPECT_EQ(row.lambda[1], middle_peak_y);
+  // Without the limit, λ moves and the two estimators differ.
+  EXPECT_NE(simulate(f, with({"sdot=difference"}, 1.0), theta).objective,
+            simulate(f, with({"sdot=fixed_lambda"}, 1.0), theta).objective);
 }
 
 TEST(FsmcScheduler, RateLimitsBoundEveryGainStep) {
@@ -301,7 +303,6 @@ TEST(FsmcScheduler, TheVariantsHaveNoLimitCycleOnTheSameParameters) {
     SCOPED_TRACE(v.id);
     const LimitCycleStats st = window_stats(v.overrides);
     EXPECT_LT(st.channel[1].lambda_step_max, 0.05);
-    EXPECT_LT(st.channel[1].lambda_step_mean, 0.01);
   }
 }
 

@@ -17,6 +17,9 @@
 
 #include "support/atomic_file.hpp"
 #include "support/csv.hpp"
+#include "support/format.hpp"
+
+#include <sstream>
 
 namespace {
 
@@ -59,6 +62,17 @@ TEST(Reproduce, WritesEveryExpectedFile) {
     files.push_back(std::string("traces/") + s + "_zoom.csv");
     files.push_back(std::string("robust_paths/") + s + ".csv");
   }
+  // The scheduler study: one table, the traces of each variant, the re-tunings of the
+  // variants other than today's scheduler (whose tuning is tuning/fsmc-pso).
+  files.push_back("scheduler_study.csv");
+  for (const char* v : {"difference", "fixed_lambda", "lowpass", "rate_limit"}) {
+    files.push_back(std::string("traces/scheduler_") + v + ".csv");
+    files.push_back(std::string("traces/scheduler_") + v + "_fsmc-pso.csv");
+  }
+  for (const char* v : {"fixed_lambda", "lowpass", "rate_limit"}) {
+    files.push_back(std::string("tuning/fsmc-pso-") + v + "/summary.json");
+    files.push_back(std::string("tuning/fsmc-pso-") + v + "/trace.csv");
+  }
   for (const char* c : {"smc", "sta", "fsmc"}) {
     files.push_back(std::string("tuning/") + c + "-pso/summary.json");
     files.push_back(std::string("tuning/") + c + "-pso/trace.csv");
@@ -67,7 +81,8 @@ TEST(Reproduce, WritesEveryExpectedFile) {
   if (have_gnuplot())
     for (const char* f : {"fig05_pso_convergence", "fig08_xy", "fig08_xy_table3", "fig09_fsmc_gains", "fig10_pose",
                           "fig11_error", "fig12_velocity", "fig13_control", "fig13_control_zoom", "fig14_robustness",
-                          "fig14_xy_noise", "fig14_ey_noise", "step_refinement"}) {
+                          "fig14_xy_noise", "fig14_ey_noise", "step_refinement", "scheduler_gains",
+                          "scheduler_gains_zoom"}) {
       files.push_back(std::string("figures/") + f + ".png");
       files.push_back(std::string("figures/") + f + ".gp");
     }
@@ -84,6 +99,43 @@ TEST(Reproduce, WritesEveryExpectedFile) {
   EXPECT_EQ(auvtune::CsvTable::read(d / "table4.csv").size(), 90u);
   // 6 sets × 6 levels × 2 seeds.
   EXPECT_EQ(auvtune::CsvTable::read(d / "robustness_runs.csv").size(), 72u);
+}
+
+TEST(Reproduce, SchedulerStudyRowsReSimulateAndTheDifferenceRowIsTheFsmcPsoRun) {
+  const fs::path& d = tiny_run();
+  const auvtune::CsvTable t = auvtune::CsvTable::read(d / "scheduler_study.csv");
+  ASSERT_EQ(t.size(), 8u);  // 4 variants × {FSMC-PSO θ, re-tuned θ}
+  const auvtune::CsvTable sets = auvtune::CsvTable::read(d / "sets.csv");
+  const double fsmc_pso = sets.number(sets.find({{"set", "fsmc-pso"}}), "itae_sum");
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::string v = t.cell(r, "variant"), theta = t.cell(r, "theta");
+    SCOPED_TRACE(v + " " + theta);
+    // Today's scheduler: both rows are the FSMC-PSO set of Table 4.
+    if (v == "difference") {
+      EXPECT_EQ(t.cell(r, "tuning_dir"), "tuning/fsmc-pso");
+      EXPECT_EQ(t.number(r, "itae_sum"), fsmc_pso);
+    }
+    if (theta == "retuned") {
+      // The re-tuned row's ITAE sum is the PSO's found cost, and re-simulates through the CLI.
+      EXPECT_EQ(t.number(r, "itae_sum"), t.number(r, "found_cost"));
+      const auto s = nlohmann::json::parse(auvtune::read_file(d / t.cell(r, "tuning_dir") / "summary.json"));
+      EXPECT_EQ(s["evaluations_used"].get<int>(), 100);
+      std::string params;
+      for (const auto& x : s["params"]) params += (params.empty() ? "" : ",") + auvtune::format_double(x.get<double>());
+      std::string sets_args = " --set simulation.horizon=3";
+      std::istringstream overrides(t.cell(r, "overrides"));
+      for (std::string a; overrides >> a;) sets_args += " --set " + a;
+      const CliRun sim = run("simulate --controller fsmc --params " + params + " --json" + sets_args);
+      ASSERT_EQ(sim.exit_code, 0) << sim.output;
+      EXPECT_EQ(nlohmann::json::parse(sim.output)["objective"].get<double>(), t.number(r, "itae_sum"));
+    }
+    const double share = t.number(r, "chattering_first_2s_fraction");
+    EXPECT_GE(share, 0.0);
+    EXPECT_LE(share, 1.0);
+  }
+  const std::string md = auvtune::read_file(d / "reproduction.md");
+  EXPECT_NE(md.find("FSMC scheduler variants"), std::string::npos);
+  EXPECT_NE(md.find("fixed_lambda"), std::string::npos);
 }
 
 TEST(Reproduce, ReportNamesEverySpecSection7ItemAndTheRunSettings) {
@@ -172,6 +224,8 @@ TEST(Reproduce, RerunReusesFinishedPsoRunsAndReproducesTheTables) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto info = nlohmann::json::parse(auvtune::read_file(copy / "run.json"));
   EXPECT_EQ(info["reused_tunings"].size(), 3u) << info.dump();
+  EXPECT_EQ(info["scheduler_study"]["reused_tunings"].size(), 3u) << info.dump();
+  EXPECT_EQ(auvtune::read_file(copy / "scheduler_study.csv"), auvtune::read_file(d / "scheduler_study.csv"));
   EXPECT_EQ(auvtune::read_file(copy / "table4.csv"), auvtune::read_file(d / "table4.csv"));
   EXPECT_EQ(auvtune::read_file(copy / "robustness_runs.csv"), auvtune::read_file(d / "robustness_runs.csv"));
   // The report can be rebuilt from the files alone.
