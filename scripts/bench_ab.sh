@@ -100,7 +100,8 @@ for ((i = 1; i <= reps; i++)); do
   else run_one b "$bin_b" "$i"; run_one a "$bin_a" "$i"; fi
 done
 [ -t 2 ] && printf '\n' >&2
-header="base $(git rev-parse --short "$base_sha") vs new ${new:+$(git rev-parse --short "$new_sha")}${new:-working tree}${patch:+ + $(basename "$patch")}; $reps interleaved repetitions; load $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ -n "$new" ]; then new_label="$(git rev-parse --short "$new_sha")"; else new_label="the working tree"; fi
+header="base $(git rev-parse --short "$base_sha") vs new $new_label${patch:+ + $(basename "$patch")}; $reps interleaved repetitions; load $(cut -d' ' -f1-3 /proc/loadavg)"
 set +e
 report="$("$py" "$root/scripts/bench_ab_compare.py" --header "$header" --threshold "$threshold" --alpha "$alpha" "$samples")"
 status=$?
