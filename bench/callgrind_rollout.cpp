@@ -4,8 +4,10 @@
 // process start-up, the dynamic loader and the OpenMP runtime do not enter the count.
 //
 // Workload (nominal scenario, 2 s = 2 000 RK4 steps, continuous mode):
-//   1. one scalar SMC rollout with the paper-smc gains (what simulate() runs);
-//   2. a batch of 8 SMC rollouts through simulate_batch on 1 thread (2 chunks of 4 lanes).
+//   1. one scalar SMC rollout with the paper-smc gains (what an objective evaluation runs:
+//      IndexScope::kSamples);
+//   2. a batch of 8 SMC rollouts through simulate_batch on 1 thread (2 chunks of 4 lanes),
+//      as the objective's evaluate_batch runs it.
 // Prints the objectives so the work cannot be optimised away and a changed result shows.
 #include <cstdio>
 #include <vector>
@@ -26,14 +28,14 @@ extern "C" __attribute__((noinline)) void callgrind_workload() {
   Scenario s;
   s.horizon_s = 2.0;
   const Eigen::VectorXd theta = g_theta;
-  const Indices<double> scalar = simulate(parse_family("smc"), s, theta);
+  const Indices<double> scalar = simulate(parse_family("smc"), s, theta, nullptr, 1, IndexScope::kSamples);
   std::vector<Eigen::VectorXd> population;
   for (int m = 0; m < 8; ++m) {
     Eigen::VectorXd t = theta;
     t[3] += 0.5 * m;  // k_x = 5, 5.5, ..., 8.5
     population.push_back(t);
   }
-  const std::vector<Indices<double>> batch = simulate_batch(parse_family("smc"), s, population, 1);
+  const std::vector<Indices<double>> batch = simulate_batch(parse_family("smc"), s, population, 1, IndexScope::kSamples);
   g_sink = scalar.objective;
   for (const Indices<double>& r : batch) g_sink += r.objective;
 }

@@ -53,8 +53,12 @@ void print_table(std::FILE* out, const std::string& controller, const ParsedPara
     for (int c = 0; c < 3; ++c) sum += paper_table4(column, "ITAE", c).value_or(0.0);
     std::fprintf(out, "   paper %.4f", sum);
   }
-  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
-              r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
+  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N (over every evaluation of the law: RK4 stages)\n",
+               r.control_effort_stages, r.chattering_stages);
+  std::fprintf(out, "control effort %.6g N^2 s, chattering %.6g N (at the samples t_n only)\n",
+               r.control_effort_samples, r.chattering_samples);
+  std::fprintf(out, "peak |tau| surge %.6g N, sway %.6g N, yaw %.6g N m%s\n", r.peak_abs_tau[0], r.peak_abs_tau[1],
+               r.peak_abs_tau[2], r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ std::vector<Chunk> plan_chunks(int members) {
 bool has_lanes_path(ControllerFamily family) { return family->simulate_lanes != nullptr; }
 
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
-                                            const std::vector<Eigen::VectorXd>& population, int threads) {
+                                            const std::vector<Eigen::VectorXd>& population, int threads,
+                                            IndexScope scope) {
   for (const Eigen::VectorXd& theta : population) check_parameters(family, scenario, theta);
   const int members = static_cast<int>(population.size());
   std::vector<Indices<double>> out(population.size());
@@ -48,13 +49,13 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   // Each unit writes only its own members' results (support/parallel_for.hpp).
   parallel_for(units, threads, [&](int u) {
     if (!has_lanes_path(family)) {
-      out[u] = simulate(family, scenario, population[u]);
+      out[u] = simulate(family, scenario, population[u], nullptr, 1, scope);
       return;
     }
     const Chunk& c = chunks[u];
     const double* theta[kBatchLanes];
     for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
-    family->simulate_lanes(scenario, theta, c.count, c.width, &out[c.begin]);
+    family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin]);
   });
   for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does
   return out;

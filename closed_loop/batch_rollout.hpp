@@ -6,7 +6,9 @@
 // S = Lanes<N> (plant/lanes.hpp). Lane l therefore performs exactly the IEEE operations
 // of rollout<double, Controller>(scenario, θ_l) and its Indices are bit-identical to
 // what simulate() returns for θ_l — every index, the objective, the non-finite flag and
-// steps_completed (tests/batch_rollout_test.cpp checks this with EXPECT_EQ).
+// steps_completed (tests/batch_rollout_test.cpp checks this with EXPECT_EQ); the one
+// exception is the sign bit of a NaN, which a stage index of a non-finite rollout can hold
+// (∞ − ∞ in its last step) and which scalar and SIMD instructions set differently.
 //
 // What differs from the scalar rollout, and why it does not show in the result:
 // - A lane whose state goes non-finite at step n is not stopped: the scalar rollout
@@ -46,8 +48,12 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
     out.channel[c].rmse = r.channel[c].rmse[l];
   }
   out.objective = r.objective[l];
-  out.control_effort = r.control_effort[l];
-  out.chattering = r.chattering[l];
+  out.control_effort_samples = r.control_effort_samples[l];
+  out.chattering_samples = r.chattering_samples[l];
+  out.stage_indices = r.stage_indices;
+  out.control_effort_stages = r.control_effort_stages[l];
+  out.chattering_stages = r.chattering_stages[l];
+  for (int c = 0; c < 3; ++c) out.peak_abs_tau[c] = r.peak_abs_tau[c][l];
   out.nonfinite = r.nonfinite;
   out.steps_completed = r.steps_completed;
   return out;
@@ -62,7 +68,7 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // exit. `flatten` inlines the whole step (law, model,
 // sin/cos, RK4) into this function so the lane values stay in registers: about 2x faster
 // than leaving the inlining to GCC's size heuristics (BM_BatchChunk).
-template <int N, template <typename> class Controller, bool kExtras>
+template <int N, template <typename> class Controller, bool kExtras, bool kStages>
 __attribute__((flatten)) void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
                                                  Indices<double>* out) {
   using L = Lanes<N>;
@@ -79,20 +85,20 @@ __attribute__((flatten)) void rollout_lanes_with(const Scenario& scenario, const
 
   Loop loop(scenario, theta_lanes);
   const long steps = scenario.steps();
-  IndexAccumulator<L> acc(scenario.step_s, steps);
+  IndexAccumulator<L, kStages> acc(scenario.step_s, steps);
   State x = loop.initial_state();
   Mask alive = Mask::all(true);
   const Mask real = Mask::first(lanes_used);  // lanes that carry a population member (not padding)
   for (long n = 0;; ++n) {
     const typename Loop::Sample at_n = loop.sample(n, x, &acc);
     if (n == steps) break;
-    x = loop.advance(n, x, at_n);
+    x = loop.advance(n, x, at_n, &acc);
     Mask finite = Mask::all(true);
     for (int i = 0; i < Loop::kDim; ++i) finite = finite & is_finite(x[i]);
     const Mask died = alive & !finite;
     if (any_lane(died)) {
       // The scalar rollout of these lanes stops here with samples 0..n accumulated.
-      IndexAccumulator<L> snapshot = acc;
+      IndexAccumulator<L, kStages> snapshot = acc;
       const Indices<L> r = snapshot.finish(true, n);
       for (int l = 0; l < lanes_used; ++l)
         if (died[l]) out[l] = batch_detail::lane_indices(r, l);
@@ -106,9 +112,15 @@ __attribute__((flatten)) void rollout_lanes_with(const Scenario& scenario, const
 }
 
 template <int N, template <typename> class Controller>
-void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out) {
-  if (uses_loop_extras(scenario)) return rollout_lanes_with<N, Controller, true>(scenario, theta, lanes_used, out);
-  rollout_lanes_with<N, Controller, false>(scenario, theta, lanes_used, out);
+void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
+                   IndexScope scope = IndexScope::kSamples) {
+  const bool extras = uses_loop_extras(scenario);
+  if (scope == IndexScope::kStages) {
+    if (extras) return rollout_lanes_with<N, Controller, true, true>(scenario, theta, lanes_used, out);
+    return rollout_lanes_with<N, Controller, false, true>(scenario, theta, lanes_used, out);
+  }
+  if (extras) return rollout_lanes_with<N, Controller, true, false>(scenario, theta, lanes_used, out);
+  rollout_lanes_with<N, Controller, false, false>(scenario, theta, lanes_used, out);
 }
 
 // Rollouts of a whole population for one controller family, bit-identical per member to
@@ -117,10 +129,11 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
 // spread over `threads` OpenMP threads (≤ 0: 1). Each member's result depends on its θ
 // only, so it does not depend on `threads` or on the population's size or order.
 // Throws std::invalid_argument (from check_parameters) for the lowest-indexed invalid θ,
-// before any rollout runs. Defined in closed_loop/batch_rollout.cpp.
+// before any rollout runs. `scope` as for simulate(): what tuning needs is kSamples.
+// Defined in closed_loop/batch_rollout.cpp.
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population,
-                                            int threads);
+                                            int threads, IndexScope scope = IndexScope::kStages);
 
 // Whether simulate_batch runs `family` across SIMD lanes (otherwise it falls back to one
 // scalar simulate() per member, still over `threads` threads, with the same results).

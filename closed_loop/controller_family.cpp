@@ -12,17 +12,18 @@ namespace auvtune {
 namespace {
 
 template <template <typename> class Law>
-Indices<double> simulate_law(const Scenario& scenario, const double* theta, Trace* trace, int trace_every) {
-  return rollout<double, Law>(scenario, theta, trace, trace_every);
+Indices<double> simulate_law(const Scenario& scenario, const double* theta, Trace* trace, int trace_every,
+                             IndexScope scope) {
+  return rollout<double, Law>(scenario, theta, trace, trace_every, scope);
 }
 
 template <template <typename> class Law>
 void simulate_law_lanes(const Scenario& scenario, const double* const* theta, int count, int width,
-                        Indices<double>* out) {
-  if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out);
-  if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out);
+                        IndexScope scope, Indices<double>* out) {
+  if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope);
+  if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out, scope);
   if (width == 1) {
-    out[0] = rollout<double, Law>(scenario, theta[0]);
+    out[0] = rollout<double, Law>(scenario, theta[0], nullptr, 1, scope);
     return;
   }
   throw std::logic_error("simulate_batch: no chunk of width " + std::to_string(width));
@@ -125,9 +126,9 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 }
 
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
-                         Trace* trace, int trace_every) {
+                         Trace* trace, int trace_every, IndexScope scope) {
   check_parameters(family, scenario, theta);
-  Indices<double> r = family->simulate(scenario, theta.data(), trace, trace_every);
+  Indices<double> r = family->simulate(scenario, theta.data(), trace, trace_every, scope);
   score_nonfinite_objective(&r);
   return r;
 }

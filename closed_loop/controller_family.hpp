@@ -24,10 +24,11 @@ struct ControllerFamilyInfo {
   int dimension = 0;        // length of θ
   ParameterSpec (*parameters)(const ControllerSettings&) = nullptr;
   // One double rollout (what `simulate` and every objective evaluation run).
-  Indices<double> (*simulate)(const Scenario&, const double* theta, Trace* trace, int trace_every) = nullptr;
+  Indices<double> (*simulate)(const Scenario&, const double* theta, Trace* trace, int trace_every,
+                              IndexScope scope) = nullptr;
   // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
   // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane.
-  void (*simulate_lanes)(const Scenario&, const double* const* theta, int count, int width,
+  void (*simulate_lanes)(const Scenario&, const double* const* theta, int count, int width, IndexScope scope,
                          Indices<double>* out) = nullptr;
 };
 
@@ -66,8 +67,11 @@ Eigen::VectorXd named_parameters(ControllerFamily family, const std::string& nam
 // Throws std::invalid_argument if θ has the wrong length or a non-finite entry.
 void check_parameters(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta);
 
-// One rollout in double (what `simulate` and every objective evaluation run).
+// One rollout in double (what `simulate` and every objective evaluation run). By default
+// every index (IndexScope::kStages); the objective asks for kSamples, which skips the
+// per-stage control indices and leaves the objective bit for bit the same.
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario,
-                         const Eigen::VectorXd& theta, Trace* trace = nullptr, int trace_every = 1);
+                         const Eigen::VectorXd& theta, Trace* trace = nullptr, int trace_every = 1,
+                         IndexScope scope = IndexScope::kStages);
 
 }  // namespace auvtune

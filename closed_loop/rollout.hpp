@@ -27,6 +27,11 @@ inline bool uses_loop_extras(const Scenario& s) {
   return s.measurement.active() || (s.mode == ControllerMode::kSampled && s.control_period_steps() > 1);
 }
 
+// What ClosedLoop::advance is handed when no index wants the RK4 stages.
+struct NoStageIndices {
+  static constexpr bool kStages = false;
+};
+
 // The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)].
 template <typename S, template <typename> class Controller, bool kExtras = true>
 class ClosedLoop {
@@ -146,24 +151,45 @@ class ClosedLoop {
 
   // x(t_n) → x(t_n+1) by RK4 (docs/scenario.md): the law at every stage in continuous mode, τ and
   // ẋc held from t_n in sampled mode; the disturbance E(t_n) held over the step (docs/model.md).
-  State advance(long n, const State& x, const Sample& at_n) const {
+  // An accumulator with kStages (IndexScope::kStages) is handed the applied τ of stages 2–4
+  // in order (stage 1 is τ(t_n), which sample() handed it); without one nothing is added.
+  template <typename Accumulator = NoStageIndices>
+  State advance(long n, const State& x, const Sample& at_n, Accumulator* acc = nullptr) const {
     const double h = scenario_.step_s;
     const double t = static_cast<double>(n) * h;
     const bool sampled = scenario_.mode == ControllerMode::kSampled;
-    const Vec3<double> e_dist =
-        scenario_.disturbance.level != 0.0
-            ? Vec3<double>(scenario_.disturbance.level * step_noise(scenario_.disturbance.seed, n))
-            : Vec3<double>::Zero();
+    const Vec3<double> e_dist = disturbance_at(n);
     const State k1 = derivative(at_n.point, at_n.law, e_dist);
+    [[maybe_unused]] int stage = 1;  // the RK4 stage f evaluates, once incremented (2, 3, 4 in turn)
     auto f = [&](double ts, const State& xs) -> State {
       const ControlPoint<S> ps = point(ts, xs);
-      if (sampled) return derivative(ps, at_n.law, e_dist);
+      if constexpr (Accumulator::kStages) ++stage;
+      if (sampled) {
+        if constexpr (Accumulator::kStages) acc->stage(at_n.tau_applied, stage_weight(stage));
+        return derivative(ps, at_n.law, e_dist);
+      }
       Law ls;
       if (kExtras && measurement_on_) controller_.law(measured(ps, n), xs.data() + 6, &ls);
       else controller_.law(ps, xs.data() + 6, &ls);
+      if constexpr (Accumulator::kStages) acc->stage(applied(ls.tau_body), stage_weight(stage));
       return derivative(ps, ls, e_dist);
     };
     return rk4_step(t, x, k1, h, f);
+  }
+
+  // E(t_n) (docs/model.md (M13)): level · n(t_n), per channel or one draw shared by all three.
+  Vec3<double> disturbance_at(long n) const {
+    const Disturbance& d = scenario_.disturbance;
+    if (d.level == 0.0) return Vec3<double>::Zero();
+    const Vec3<double> draw = step_noise(d.seed, n);
+    if (d.shared) return Vec3<double>::Constant(d.level * draw[0]);
+    return Vec3<double>(d.level * draw);
+  }
+
+  // The RK4 quadrature weight of stage 1..4 (h/6, h/3, h/3, h/6): ∫‖τ‖² dt over a step
+  // as RK4 would integrate it as one more state (docs/indices.md (I14)).
+  double stage_weight(int stage) const {
+    return (stage == 1 || stage == 4) ? scenario_.step_s / 6.0 : scenario_.step_s / 3.0;
   }
 
   // Actuator saturation |τ_i| ≤ τ_max,i where τ_max,i > 0 (docs/model.md, beyond the paper).
@@ -185,11 +211,36 @@ class ClosedLoop {
   Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
 };
 
-// Accumulates the indices of docs/indices.md sample by sample.
-template <typename S>
+// Accumulates the indices of docs/indices.md sample by sample; with kStages also the
+// control indices over every evaluation point of the law (IndexScope::kStages): sample
+// n hands it τ(t_n), advance() the τ of RK4 stages 2–4 of step n, in this order.
+template <typename S, bool kStagesOn = false>
 class IndexAccumulator {
  public:
+  static constexpr bool kStages = kStagesOn;
   IndexAccumulator(double step_s, long steps) : h_(step_s), steps_(steps) {}
+
+  // One evaluation point k of the law, in evaluation order, with its applied τ_k and
+  // its quadrature weight for the effort (I14)–(I16).
+  void stage(const Vec3<S>& tau_applied, double weight) {
+    if constexpr (kStages) {
+      S norm_sq = tau_applied[0] * tau_applied[0];
+      norm_sq = norm_sq + tau_applied[1] * tau_applied[1];
+      norm_sq = norm_sq + tau_applied[2] * tau_applied[2];
+      out_.control_effort_stages = out_.control_effort_stages + S(weight) * norm_sq;
+      if (stage_points_ > 0) {
+        out_.chattering_stages = out_.chattering_stages + abs_of(tau_applied[0] - last_stage_tau_[0]) +
+                                 abs_of(tau_applied[1] - last_stage_tau_[1]) +
+                                 abs_of(tau_applied[2] - last_stage_tau_[2]);
+      }
+      for (int c = 0; c < 3; ++c) {
+        const S a = abs_of(tau_applied[c]);
+        out_.peak_abs_tau[c] = select(a > out_.peak_abs_tau[c], a, out_.peak_abs_tau[c]);
+      }
+      last_stage_tau_ = tau_applied;
+      ++stage_points_;
+    }
+  }
 
   void add(long n, const Vec3<S>& error, const Vec3<S>& tau_applied) {
     const double t = static_cast<double>(n) * h_;
@@ -204,19 +255,22 @@ class IndexAccumulator {
       ch.itse = ch.itse + S(w * t) * sq_e;
       sum_sq_[c] = sum_sq_[c] + sq_e;
     }
-    out_.control_effort = out_.control_effort +
+    out_.control_effort_samples = out_.control_effort_samples +
         S(w) * (tau_applied[0] * tau_applied[0] + tau_applied[1] * tau_applied[1] +
                 tau_applied[2] * tau_applied[2]);
     if (n > 0) {
-      out_.chattering = out_.chattering + abs_of(tau_applied[0] - last_tau_[0]) +
-                        abs_of(tau_applied[1] - last_tau_[1]) + abs_of(tau_applied[2] - last_tau_[2]);
+      out_.chattering_samples = out_.chattering_samples + abs_of(tau_applied[0] - last_tau_[0]) +
+                                abs_of(tau_applied[1] - last_tau_[1]) + abs_of(tau_applied[2] - last_tau_[2]);
     }
     last_tau_ = tau_applied;
+    // τ(t_n) is stage 1 of step n (weight h/6), or the last evaluation point (t_N: no step).
+    if constexpr (kStages) stage(tau_applied, n < steps_ ? h_ / 6.0 : 0.0);
   }
 
   Indices<S> finish(bool nonfinite, long steps_completed) {
     out_.nonfinite = nonfinite;
     out_.steps_completed = steps_completed;
+    out_.stage_indices = kStages;
     const S inv_samples(1.0 / static_cast<double>(steps_ + 1));
     for (int c = 0; c < 3; ++c) out_.channel[c].rmse = sqrt_of(sum_sq_[c] * inv_samples);
     out_.objective = out_.channel[0].itae + out_.channel[1].itae + out_.channel[2].itae;
@@ -230,6 +284,8 @@ class IndexAccumulator {
   Indices<S> out_;
   Vec3<S> sum_sq_ = Vec3<S>::Constant(S(0.0));
   Vec3<S> last_tau_ = Vec3<S>::Constant(S(0.0));
+  Vec3<S> last_stage_tau_ = Vec3<S>::Constant(S(0.0));
+  long stage_points_ = 0;
 };
 
 template <typename S>
@@ -239,13 +295,13 @@ inline Vec3<double> to_double(const Vec3<S>& v) {
 
 // Runs the closed loop of Controller with parameters θ on the scenario.
 // If `trace` is given, one row per sample is appended every `trace_every` steps.
-template <typename S, template <typename> class Controller, bool kExtras>
+template <typename S, template <typename> class Controller, bool kExtras, bool kStages>
 Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, int trace_every) {
   using Loop = ClosedLoop<S, Controller, kExtras>;
   using State = typename Loop::State;
   Loop loop(scenario, theta);
   const long steps = scenario.steps();
-  IndexAccumulator<S> acc(scenario.step_s, steps);
+  IndexAccumulator<S, kStages> acc(scenario.step_s, steps);
   State x = loop.initial_state();
   bool nonfinite = false;
   long n = 0;
@@ -258,7 +314,7 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, 
                         to_double(loop.controller().k_in_force())});
     }
     if (n == steps) break;
-    x = loop.advance(n, x, at_n);
+    x = loop.advance(n, x, at_n, &acc);
     bool finite = true;
     for (int i = 0; i < Loop::kDim; ++i) finite = finite && is_finite(x[i]);
     if (!finite) {
@@ -270,9 +326,15 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, Trace* trace, 
 }
 
 template <typename S, template <typename> class Controller>
-Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr, int trace_every = 1) {
-  if (uses_loop_extras(scenario)) return rollout_with<S, Controller, true>(scenario, theta, trace, trace_every);
-  return rollout_with<S, Controller, false>(scenario, theta, trace, trace_every);
+Indices<S> rollout(const Scenario& scenario, const S* theta, Trace* trace = nullptr, int trace_every = 1,
+                   IndexScope scope = IndexScope::kSamples) {
+  const bool extras = uses_loop_extras(scenario);
+  if (scope == IndexScope::kStages) {
+    if (extras) return rollout_with<S, Controller, true, true>(scenario, theta, trace, trace_every);
+    return rollout_with<S, Controller, false, true>(scenario, theta, trace, trace_every);
+  }
+  if (extras) return rollout_with<S, Controller, true, false>(scenario, theta, trace, trace_every);
+  return rollout_with<S, Controller, false, false>(scenario, theta, trace, trace_every);
 }
 
 }  // namespace auvtune

@@ -26,6 +26,9 @@ enum class ControllerMode {
 struct Disturbance {
   double level = 0.0;       // N (or N·m for yaw) per unit normal; 0 = nominal scenario
   std::uint64_t seed = 1;   // seed of the per-step noise
+  // false: n(t) has three independent entries; true: n(t) = (n₁, n₁, n₁), one standard
+  // normal (the first entry of the same draw) applied to all three channels.
+  bool shared = false;
   double current_speed_mps = 0.0;     // constant earth-frame current
   double current_direction_rad = 0.0; // direction of the current in the earth frame
   Vec3<double> tau_max = Vec3<double>::Zero();  // |τ_i| ≤ tau_max_i; 0 = unlimited

@@ -18,14 +18,14 @@
 namespace auvtune {
 namespace {
 
-enum class Kind { kNumber, kInteger, kText };
+enum class Kind { kNumber, kInteger, kText, kBool };
 
 struct Field {
   std::string key;
   Kind kind;
   std::string help;
   std::function<void(Scenario&, double)> set_number;           // kNumber, kInteger
-  std::function<void(Scenario&, const std::string&)> set_text;  // kText
+  std::function<void(Scenario&, const std::string&)> set_text;  // kText, kBool ("true" / "false")
   std::function<std::string(const Scenario&)> get;             // the value as --set would take it
 };
 
@@ -50,6 +50,18 @@ Field integer(std::string key, std::string help, std::function<void(Scenario&, d
 Field text(std::string key, std::string help, std::function<void(Scenario&, const std::string&)> set,
            std::function<std::string(const Scenario&)> get) {
   return Field{std::move(key), Kind::kText, std::move(help), nullptr, std::move(set), std::move(get)};
+}
+
+// A TOML boolean; on --set exactly "true" or "false".
+Field boolean(std::string key, std::string help, std::function<void(Scenario&, bool)> set,
+              std::function<bool(const Scenario&)> get) {
+  auto set_text = [set](Scenario& s, const std::string& v) {
+    if (v == "true") set(s, true);
+    else if (v == "false") set(s, false);
+    else throw std::invalid_argument("must be 'true' or 'false', got '" + v + "'");
+  };
+  return Field{std::move(key), Kind::kBool, std::move(help), nullptr, set_text,
+               [get](const Scenario& s) { return std::string(get(s) ? "true" : "false"); }};
 }
 
 const std::vector<Field>& schema() {
@@ -126,6 +138,8 @@ const std::vector<Field>& schema() {
     f.push_back(integer("disturbance.seed", "seed of the disturbance noise", [](Scenario& s, double v) {
       s.disturbance.seed = static_cast<std::uint64_t>(v);
     }, [](const Scenario& s) { return s.disturbance.seed; }));
+    f.push_back(boolean("disturbance.shared", "true: one normal draw per step shared by the three channels (the paper's d·randn); false: one per channel",
+                        [](Scenario& s, bool v) { s.disturbance.shared = v; }, [](const Scenario& s) { return s.disturbance.shared; }));
     f.push_back(number("disturbance.current_speed", "constant ocean current (m/s)", [](Scenario& s, double v) { s.disturbance.current_speed_mps = v; }, [](const Scenario& s) { return s.disturbance.current_speed_mps; }));
     f.push_back(number("disturbance.current_direction", "current direction, earth frame (rad)", [](Scenario& s, double v) { s.disturbance.current_direction_rad = v; }, [](const Scenario& s) { return s.disturbance.current_direction_rad; }));
     const char* tau[3] = {"tau_max_surge", "tau_max_sway", "tau_max_yaw"};
@@ -206,6 +220,7 @@ void apply_text(const Field& f, Scenario& s, const std::string& v, const std::st
 }
 
 const char* kind_name(Kind k) {
+  if (k == Kind::kBool) return "a boolean (true or false)";
   return k == Kind::kNumber ? "a number" : (k == Kind::kInteger ? "an integer" : "a string");
 }
 
@@ -224,6 +239,9 @@ void apply_toml(const toml::table& table, const std::string& prefix, Scenario& s
     if (field->kind == Kind::kText) {
       if (!node.is_string()) fail(file, "key '" + key + "' must be " + kind_name(field->kind));
       apply_text(*field, s, *node.value<std::string>(), file);
+    } else if (field->kind == Kind::kBool) {
+      if (!node.is_boolean()) fail(file, "key '" + key + "' must be " + kind_name(field->kind));
+      apply_text(*field, s, *node.value<bool>() ? "true" : "false", file);
     } else if (node.is_integer()) {
       apply_number(*field, s, static_cast<double>(*node.value<int64_t>()), file);
     } else if (node.is_floating_point() && field->kind == Kind::kNumber) {
@@ -241,7 +259,7 @@ void apply_override(const std::string& assignment, Scenario& s) {
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const Field& f = find_field(key, where);
-  if (f.kind == Kind::kText) {
+  if (f.kind == Kind::kText || f.kind == Kind::kBool) {
     apply_text(f, s, value, where);
     return;
   }

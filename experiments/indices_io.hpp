@@ -23,6 +23,10 @@ inline double index_value(const ChannelIndices<double>& c, int index) {
 }
 
 // {"objective":…, "indices":{"x":{"IAE":…},…}, "control_effort":…, "chattering":…, "nonfinite":…}
+// "control_effort" and "chattering" are the indices at the samples t_n (I9), (I10), also
+// under their explicit names "control_effort_samples", "chattering_samples". A rollout run
+// with IndexScope::kStages adds "control_effort_stages", "chattering_stages" and
+// "peak_abs_tau": {"surge_N", "sway_N", "yaw_Nm"} (I14)–(I16).
 inline nlohmann::json indices_to_json(const Indices<double>& r) {
   nlohmann::json j;
   j["objective"] = r.objective;
@@ -30,8 +34,15 @@ inline nlohmann::json indices_to_json(const Indices<double>& r) {
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 5; ++i) idx[channel_name(c)][kIndexNames[i]] = index_value(r.channel[c], i);
   j["indices"] = idx;
-  j["control_effort"] = r.control_effort;
-  j["chattering"] = r.chattering;
+  j["control_effort"] = r.control_effort_samples;
+  j["chattering"] = r.chattering_samples;
+  j["control_effort_samples"] = r.control_effort_samples;
+  j["chattering_samples"] = r.chattering_samples;
+  if (r.stage_indices) {
+    j["control_effort_stages"] = r.control_effort_stages;
+    j["chattering_stages"] = r.chattering_stages;
+    j["peak_abs_tau"] = {{"surge_N", r.peak_abs_tau[0]}, {"sway_N", r.peak_abs_tau[1]}, {"yaw_Nm", r.peak_abs_tau[2]}};
+  }
   j["nonfinite"] = r.nonfinite;
   j["steps_completed"] = r.steps_completed;
   nonfinite_as_text(&j);  // an overflowed index is "inf", never null

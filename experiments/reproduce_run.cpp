@@ -393,7 +393,9 @@ void run_study(const ReproduceOptions& o, json* run_info) {
 
     CsvWriter sc({"set", "label", "controller", "column", "source", "params_file", "itae_sum", "paper_itae_sum",
                   "found_cost", "validated_mean", "validated_stddev", "validated_min", "validated_max",
-                  "validated_n", "itae_sum_clamped_to_bounds", "control_effort_N2s", "chattering_N", "nonfinite",
+                  "validated_n", "itae_sum_clamped_to_bounds", "control_effort_stages_N2s", "chattering_stages_N",
+                  "control_effort_samples_N2s", "chattering_samples_N", "peak_tau_surge_N", "peak_tau_sway_N",
+                  "peak_tau_yaw_Nm", "nonfinite",
                   "tuning_wall_time_s", "tuning_evaluations", "tuning_termination"});
     for (int k = 0; k < n_sets; ++k) {
       const SetRun& r = runs[k];
@@ -404,7 +406,9 @@ void run_study(const ReproduceOptions& o, json* run_info) {
               "params/" + r.set->id + ".json", num(r.nominal.objective), num(paper_sum),
               tj ? num((*tj)["best_cost"].get<double>()) : "", num(validated[k].mean), num(validated[k].stddev),
               num(validated[k].min), num(validated[k].max), std::to_string(validated[k].values.size()),
-              num(clamped_sum[k]), num(r.nominal.control_effort), num(r.nominal.chattering),
+              num(clamped_sum[k]), num(r.nominal.control_effort_stages), num(r.nominal.chattering_stages),
+              num(r.nominal.control_effort_samples), num(r.nominal.chattering_samples), num(r.nominal.peak_abs_tau[0]),
+              num(r.nominal.peak_abs_tau[1]), num(r.nominal.peak_abs_tau[2]),
               r.nominal.nonfinite ? "1" : "0", tj ? num((*tj)["wall_time_s"].get<double>()) : "",
               tj ? std::to_string((*tj)["evaluations_used"].get<int>()) : "",
               tj ? (*tj)["termination_reason"].get<std::string>() : ""});
@@ -499,14 +503,14 @@ void run_study(const ReproduceOptions& o, json* run_info) {
       wall[job] = one.seconds();
     });
     CsvWriter w(concat({"set", "label", "step_s", "steps", "itae_sum", "ITAE_x", "ITAE_y", "ITAE_psi", "RMSE_y",
-                        "chattering_N", "wall_time_s"}, {}));
+                        "chattering_stages_N", "chattering_samples_N", "wall_time_s"}, {}));
     for (int job = 0; job < n_sets * n_steps; ++job) {
       const int k = job / n_steps, h = job % n_steps;
       if (!skipped[job].empty()) continue;
       const Indices<double>& r = res[job];
       w.row({runs[k].set->id, runs[k].set->label, num(kStepStudy_s[h]), std::to_string(r.steps_completed),
              num(r.objective), num(r.channel[0].itae), num(r.channel[1].itae), num(r.channel[2].itae),
-             num(r.channel[1].rmse), num(r.chattering), num(wall[job])});
+             num(r.channel[1].rmse), num(r.chattering_stages), num(r.chattering_samples), num(wall[job])});
     }
     w.write(out / "step_refinement.csv");
     stages["step_refinement"] = sw.seconds();
@@ -560,13 +564,15 @@ void run_study(const ReproduceOptions& o, json* run_info) {
       res[job] = simulate(runs[k].set->family, s, runs[k].theta, sd == 0 ? &paths[k * n_levels + l] : nullptr,
                           path_every);
     });
-    CsvWriter all(concat({"set", "label", "level", "seed", "itae_sum", "control_effort_N2s", "chattering_N", "nonfinite"},
+    CsvWriter all(concat({"set", "label", "level", "seed", "itae_sum", "control_effort_stages_N2s",
+                          "chattering_stages_N", "control_effort_samples_N2s", "chattering_samples_N", "nonfinite"},
                          index_header()));
     for (int job = 0; job < n_jobs; ++job) {
       const int k = job / (n_levels * n_seeds), l = (job / n_seeds) % n_levels, sd = job % n_seeds;
       const Indices<double>& r = res[job];
       all.row(concat({runs[k].set->id, runs[k].set->label, num(levels[l]), std::to_string(sd + 1), num(r.objective),
-                      num(r.control_effort), num(r.chattering), r.nonfinite ? "1" : "0"},
+                      num(r.control_effort_stages), num(r.chattering_stages), num(r.control_effort_samples),
+                      num(r.chattering_samples), r.nonfinite ? "1" : "0"},
                      index_cells(r)));
     }
     all.write(out / "robustness_runs.csv");
@@ -577,7 +583,8 @@ void run_study(const ReproduceOptions& o, json* run_info) {
         {"RMSE_x", [](const Indices<double>& r) { return r.channel[0].rmse; }},
         {"RMSE_y", [](const Indices<double>& r) { return r.channel[1].rmse; }},
         {"RMSE_psi", [](const Indices<double>& r) { return r.channel[2].rmse; }},
-        {"chattering_N", [](const Indices<double>& r) { return r.chattering; }},
+        {"chattering_stages_N", [](const Indices<double>& r) { return r.chattering_stages; }},
+        {"chattering_samples_N", [](const Indices<double>& r) { return r.chattering_samples; }},
     };
     std::vector<std::string> header = {"set", "label", "level", "seeds", "nonfinite"};
     for (const auto& m : metrics)

@@ -75,6 +75,9 @@ json scenario_to_json(const Scenario& s) {
                       {"current_speed_mps", s.disturbance.current_speed_mps},
                       {"current_direction_rad", s.disturbance.current_direction_rad},
                       {"tau_max", vec3(s.disturbance.tau_max)}};
+  // Written only when on, so the key (and the fingerprint) of every scenario without it is
+  // what it was before the option existed.
+  if (s.disturbance.shared) j["disturbance"]["shared"] = true;
   j["fuzzy"] = {{"s_range", vec3(s.fuzzy.s_range)}, {"sdot_range", vec3(s.fuzzy.sdot_range)},
                 {"lambda_universe", {s.fuzzy.lambda_lo, s.fuzzy.lambda_hi}},
                 {"k_universe", {s.fuzzy.k_lo, s.fuzzy.k_hi}},

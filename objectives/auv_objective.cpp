@@ -16,7 +16,7 @@ AuvObjective::AuvObjective(ControllerFamily family, Scenario scenario, AuvObject
 }
 
 double AuvObjective::evaluate(const Eigen::VectorXd& theta) const {
-  return simulate(family_, scenario_, theta).objective;
+  return simulate(family_, scenario_, theta, nullptr, 1, IndexScope::kSamples).objective;
 }
 
 // The population in chunks of kBatchLanes SIMD lanes spread over `threads` OpenMP threads
@@ -24,7 +24,7 @@ double AuvObjective::evaluate(const Eigen::VectorXd& theta) const {
 // the result depends neither on `threads` nor on how the population is chunked.
 void AuvObjective::evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                                   int threads) const {
-  const std::vector<Indices<double>> indices = simulate_batch(family_, scenario_, population, threads);
+  const std::vector<Indices<double>> indices = simulate_batch(family_, scenario_, population, threads, IndexScope::kSamples);
   values->resize(indices.size());
   for (size_t i = 0; i < indices.size(); ++i) (*values)[i] = indices[i].objective;
 }
@@ -42,7 +42,7 @@ tuners::ValidatedCost AuvObjective::validate(const Eigen::VectorXd& theta) const
     for (double delta : options_.validation_deltas) {
       Scenario s = scenario_;
       s.pose0[component] += delta;
-      v.values.push_back(simulate(family_, s, theta).objective);
+      v.values.push_back(simulate(family_, s, theta, nullptr, 1, IndexScope::kSamples).objective);
     }
   }
   double sum = 0, lo = v.values[0], hi = v.values[0];

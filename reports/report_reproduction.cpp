@@ -1,6 +1,7 @@
 #include "reports/report_reproduction.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -306,7 +307,8 @@ std::vector<Figure> render_figures(const Data& d, bool render) {
                              " s where the initial peak would flatten the rest. τ is recorded at the sample instants "
                              "t_n: in `continuous` mode the law is re-evaluated at every RK4 stage and the sign() "
                              "switching happens between stages, so a sampled τ looks smooth with an offset "
-                             "(the switching gain), and the chattering index Σ‖Δτ(t_n)‖₁ sees only part of it",
+                             "(the switching gain), and the chattering index at t_n sees only part of it (the "
+                             "per-stage index of §4 sees all of it)",
         grid(false, "Fig. 13: control signals tau(t_n)"), 1300, 1100);
     const auto& zw = d.run["zoom_window_s"];
     add("fig13_control_zoom",
@@ -620,20 +622,48 @@ void write_reduction_claims(std::ostream& md, const Data& d) {
      << pct_plain(itse_smc) << " (channel " << kChPretty[ch_itse] << ").\n";
 }
 
-// "FSMC-PSO reduces chattering compared to SMC and SMC-PSO".
+// "FSMC-PSO reduces chattering compared to SMC and SMC-PSO", judged on the chattering over
+// every evaluation of the law (I15), with the t_n figure (I10) beside it; then effort and
+// the peak forces the lowest-O controllers need.
 void write_chattering_claim(std::ostream& md, const Data& d) {
-  md << "- **\"FSMC-PSO reduces chattering compared to SMC and SMC-PSO\"** — chattering index Σ‖τ(t_{n+1}) − "
-        "τ(t_n)‖₁ here: FSMC-PSO (ours) "
-     << fmt("%.3g", d.set_num("fsmc-pso", "chattering_N")) << " N vs SMC (Table 3) "
-     << fmt("%.3g", d.set_num("paper-smc", "chattering_N")) << " N, SMC-PSO (ours) "
-     << fmt("%.3g", d.set_num("smc-pso", "chattering_N")) << " N, STA-PSO (ours) "
-     << fmt("%.3g", d.set_num("sta-pso", "chattering_N")) << " N; "
-     << (d.set_num("fsmc-pso", "chattering_N") <
-                 std::min(d.set_num("paper-smc", "chattering_N"), d.set_num("smc-pso", "chattering_N"))
-             ? "the claim holds on this index"
-             : "the claim does not hold on this index")
-     << " (caveat: τ is sampled at t_n, and in `continuous` mode the sign() switching of SMC happens between RK4 "
-        "stages, so this index under-counts SMC's switching; the FSMC's gains themselves jump between steps).\n";
+  auto ratio = [&](const char* col) { return d.set_num("fsmc-pso", col) / d.set_num("paper-smc", col); };
+  auto four = [&](const char* col, const char* unit) {
+    return "FSMC-PSO (ours) " + fmt("%.3g", d.set_num("fsmc-pso", col)) + unit + " vs SMC (Table 3) " +
+           fmt("%.3g", d.set_num("paper-smc", col)) + unit + ", SMC-PSO (ours) " + fmt("%.3g", d.set_num("smc-pso", col)) +
+           unit + ", STA-PSO (ours) " + fmt("%.3g", d.set_num("sta-pso", col)) + unit;
+  };
+  const bool holds = d.set_num("fsmc-pso", "chattering_stages_N") <
+                     std::min(d.set_num("paper-smc", "chattering_stages_N"), d.set_num("smc-pso", "chattering_stages_N"));
+  md << "- **\"FSMC-PSO reduces chattering compared to SMC and SMC-PSO\"** — chattering Σ_k ‖τ_k − τ_{k−1}‖₁ over "
+        "every evaluation of the law (each RK4 stage, docs/indices.md (I15)): "
+     << four("chattering_stages_N", " N") << "; " << (holds ? "the claim holds" : "the claim does not hold")
+     << " on this index (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_stages_N"))
+     << "). Taken at the samples t_n only (I10) the same sums are " << four("chattering_samples_N", " N")
+     << " (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_samples_N"))
+     << "): in `continuous` mode SMC's sign() switches between the RK4 stages, where the samples do not look, so the "
+        "t_n figure misses most of its switching while the FSMC's gain jumps between steps are seen.\n";
+  md << "- **Control effort** ∫‖τ‖² dt by the RK4 rule over the stage values (I14): "
+     << four("control_effort_stages_N2s", " N² s") << "; by the trapezoid rule over the samples (I9): "
+     << four("control_effort_samples_N2s", " N² s") << ".\n";
+  // The lowest validated O among the comparable four, and FSMC-PSO.
+  std::string best = kMain.front();
+  for (const auto& id : kMain)
+    if (d.set_num(id, "validated_mean") < d.set_num(best, "validated_mean")) best = id;
+  auto peaks = [&](const std::string& id) {
+    return d.set(id).label + " " + fmt("%.3g", d.set_num(id, "peak_tau_surge_N") / 1e3) + " kN surge, " +
+           fmt("%.3g", d.set_num(id, "peak_tau_sway_N") / 1e3) + " kN sway, " +
+           fmt("%.3g", d.set_num(id, "peak_tau_yaw_Nm") / 1e3) + " kN·m yaw";
+  };
+  const auto& tau_max = d.run["scenario"]["disturbance"]["tau_max"];
+  const bool unlimited = tau_max[0].get<double>() == 0.0 && tau_max[1].get<double>() == 0.0 &&
+                         tau_max[2].get<double>() == 0.0;
+  md << "- **Thrust the results need** (peak |τ| over every evaluation of the law, §4): " << peaks(best);
+  if (best != "fsmc-pso") md << "; " << peaks("fsmc-pso");
+  md << "; " << peaks("paper-smc") << ". "
+     << (unlimited ? "The scenario sets no thrust limit (`actuator.tau_max_* = 0`), so these rankings hold only for a "
+                     "vehicle that can deliver those peaks; `--set tau_max_sway=…` etc. make the limit part of the test."
+                   : "The scenario limits the thrust (`actuator.tau_max_*`), so these peaks are within the limits.")
+     << "\n";
 }
 
 // "FSMC-PSO has the best tracking under every noise level".
@@ -664,6 +694,10 @@ void write_noise_claim(std::ostream& md, const Data& d) {
 void write_verdict(std::ostream& md, const Data& d, const CellWins& in_paper_table4) {
   const double T = horizon_s(d);
   md << "## 1. Verdict: do the paper's claims hold here?\n\n";
+  md << "What follows tests this implementation, with the choices stated in §2 and in docs/paper_discrepancies.md "
+        "where the paper is silent or inconsistent (model signs, sliding surface, fuzzy ranges and universes, "
+        "controller timing, disturbance shape). It is not a test of the authors' own FSMC code, which is not "
+        "published; a different reading of any of those choices may move the numbers.\n\n";
   md << "ITAE sums O = ITAE_x + ITAE_y + ITAE_ψ (the PSO objective) over " << fmt("%g", T)
      << " s; validated = mean ± std of O under 12 tiny initial-state perturbations plus the nominal run "
         "(docs/indices.md):\n\n";
@@ -717,8 +751,10 @@ void write_scenario_choices(std::ostream& md, const Data& d) {
   md << "| controller in RK4 | `mode = " << run["scenario"]["mode"].get<std::string>()
      << "`: the law is evaluated at every RK4 stage | a continuous-time controller inside Simulink's ode4; the paper "
         "does not say; `sampled` (τ held per step) is the alternative |\n";
-  md << "| α ζ̇ term | f = J̇ν + J M⁻¹(−Cν − Dν), β = J M⁻¹, β⁻¹ = M Jᵀ | the printed α is not dimensionally "
-        "consistent |\n";
+  md << "| α ζ̇ term, input matrix | f = J̇ν + J M⁻¹(−Cν − Dν), β = J M⁻¹, β⁻¹ = M Jᵀ | the printed α is not "
+        "dimensionally consistent; the paper prints β = M⁻¹J, but differentiating ζ̇ = Jν gives J M⁻¹ (the two differ "
+        "since m_u ≠ m_v); with the printed order in the controller the Table 3 STA-PSO set scores an ITAE sum of "
+        "0.332 instead of 0.384 (docs/paper_discrepancies.md (D2)) |\n";
   md << "| sign(0) | 0 | unspecified in the paper |\n";
   md << "| fuzzy centroid | exact centroid of the piecewise-linear aggregate (`centroid = "
      << run["scenario"]["fuzzy"]["centroid"].get<std::string>()
@@ -729,21 +765,31 @@ void write_scenario_choices(std::ostream& md, const Data& d) {
        << fz["s_range"][1].get<double>() << ", " << fz["s_range"][2].get<double>() << "], Ṡ = ["
        << fz["sdot_range"][0].get<double>() << ", " << fz["sdot_range"][1].get<double>() << ", "
        << fz["sdot_range"][2].get<double>()
-       << "]; ṡ by a backward difference; gains updated once per step and held | the paper gives neither the "
-          "normalisation ranges nor the update rate |\n";
+       << "]; ṡ by a backward difference; gains updated once per step and held | the paper's text names the tracking "
+          "error and its rate as the inputs, its rule table and membership figure use s and ṡ (we follow the table); "
+          "it gives neither the normalisation ranges nor the update rate |\n";
     md << "| fuzzy output universes | λ ∈ [" << fz["lambda_universe"][0].get<double>() << ", "
        << fz["lambda_universe"][1].get<double>() << "], k ∈ [" << fz["k_universe"][0].get<double>() << ", "
        << fz["k_universe"][1].get<double>()
-       << "], peaks sorted, Low = tri(lo, c_L, c_M) … | not printed; they are also FSMC-PSO's PSO bounds |\n";
+       << "], peaks sorted, Low = tri(lo, c_L, c_M) … | not printed; they are also FSMC-PSO's PSO bounds; because "
+          "the three peaks of each output are sorted before use, a parameter's name (`k_x_H`, …) need not be the "
+          "peak it ends up as (§3 lists the mapping) |\n";
   }
   md << "| super-twisting law | w = −f + ζ̈_d − Λė − K₁\\|s\\|^½ sign(s) + z, ż = −K₂ sign(s) | the paper prints no STA "
         "equations |\n";
   md << "| indices | trapezoid over the " << (static_cast<long>(T / h + 0.5) + 1) << " samples t_n = n h, n = 0…N, T = "
      << fmt("%g", T) << " s; RMSE over the same samples | as the paper states (40 s); its Table 4 looks computed over "
                         "20 s (§8 item 1) |\n";
-  md << "| disturbance | E = d · n(t), n ~ N(0, I₃) drawn per step and held, seeds 1…"
-     << run["robustness"]["seeds"].get<int>() << " | the paper names only d4 = 60 · randn; d1…d6 = 10, 20, 40, 60, 80, "
-        "100 are our choice (docs/model.md) |\n";
+  {
+    const auto& dist = run["scenario"]["disturbance"];
+    const bool shared = dist.contains("shared") && dist["shared"].get<bool>();
+    md << "| disturbance | E = d · n(t), "
+       << (shared ? "one standard normal per step applied to all three channels (`disturbance.shared = true`)"
+                  : "n ~ N(0, I₃) independent per channel (`disturbance.shared = false`)")
+       << ", drawn per step and held, seeds 1…" << run["robustness"]["seeds"].get<int>()
+       << " | the paper's code draws one scalar, d · randn(1,1), per step (`disturbance.shared = true` is that "
+          "reading); it names only d4 = 60; d1…d6 = 10, 20, 40, 60, 80, 100 are our choice (docs/model.md) |\n";
+  }
   md << "| SMC-PSO / STA-PSO bounds | as printed (paper/bounds.csv) | the paper's own results lie outside them (§8 "
         "item 3) |\n\n";
 }
@@ -755,13 +801,40 @@ void write_parameter_sets(std::ostream& md, const Data& d) {
   md << "Each set is saved as `params/<set>.json` (loadable by `auvtune simulate --controller C --params FILE`); our "
         "PSO runs are in `tuning/<controller>-pso/` (summary.json with the best θ, validated cost and per-iteration "
         "best; trace.csv with every evaluation).\n\n";
+  md << "A fuzzy output's three peaks (parameters named `…_L`, `…_M`, `…_H`) are clamped to the output universe "
+        "and sorted before use (docs/model.md), so the entry named `_H` is not necessarily the High peak. For such "
+        "triples the table gives the entries as stored, then the peaks the scheduler uses: `k_x (L, M, H) a, b, c → "
+        "c_L, c_M, c_H`.\n\n";
   md << "| set | source | θ |\n|---|---|---|\n";
+  const auto& fuzzy = d.run["scenario"]["fuzzy"];
   for (const auto& id : kAll) {
     const json p = json::parse(read_file(d.dir / "params" / (id + ".json")));
     std::string theta;
-    for (std::size_t i = 0; i < p["params"].size(); ++i)
-      theta += (i ? ", " : "") + p["parameter_names"][i].get<std::string>() + " " +
-               fmt("%.4g", p["params"][i].get<double>());
+    const std::size_t n = p["params"].size();
+    auto name = [&](std::size_t i) { return p["parameter_names"][i].get<std::string>(); };
+    auto ends = [](const std::string& x, const char* suffix) {
+      return x.size() > 2 && x.compare(x.size() - 2, 2, suffix) == 0;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string nm = name(i);
+      const std::string stem = nm.size() > 2 ? nm.substr(0, nm.size() - 2) : nm;
+      if (i + 2 < n && ends(nm, "_L") && name(i + 1) == stem + "_M" && name(i + 2) == stem + "_H") {
+        const json& universe = fuzzy[stem.rfind("lambda", 0) == 0 ? "lambda_universe" : "k_universe"];
+        const double lo = universe[0].get<double>(), hi = universe[1].get<double>();
+        std::array<double, 3> v, used;
+        for (int q = 0; q < 3; ++q) {
+          v[q] = p["params"][i + q].get<double>();
+          used[q] = std::min(std::max(v[q], lo), hi);
+        }
+        std::sort(used.begin(), used.end());
+        theta += (i ? ", " : "") + stem + " (L, M, H) " + fmt("%.4g", v[0]) + ", " + fmt("%.4g", v[1]) + ", " +
+                 fmt("%.4g", v[2]) + " → " + fmt("%.4g", used[0]) + ", " + fmt("%.4g", used[1]) + ", " +
+                 fmt("%.4g", used[2]);
+        i += 2;
+        continue;
+      }
+      theta += (i ? ", " : "") + nm + " " + fmt("%.4g", p["params"][i].get<double>());
+    }
     md << "| " << d.set(id).label << " (`params/" << id << ".json`) | " << p["source"].get<std::string>() << " | "
        << theta << " |\n";
   }
@@ -796,11 +869,25 @@ void write_table4(std::ostream& md, const Data& d) {
      << " | " << f4(d.set_num("smc-pso", "itae_sum")) << " | " << f4(d.set_num("paper-sta-pso", "paper_itae_sum"))
      << " | " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " | " << f4(d.set_num("sta-pso", "itae_sum")) << " | "
      << f4(d.set_num("fsmc-pso", "paper_itae_sum")) << " | " << f4(d.set_num("fsmc-pso", "itae_sum")) << " |\n\n";
-  md << "Control effort ∫‖τ‖² dt and chattering Σ‖Δτ‖₁ (beyond the paper):\n\n| set | effort (N² s) | chattering (N) |\n"
-        "|---|---:|---:|\n";
+  md << "Control indices (beyond the paper; docs/indices.md §4). \"stages\": over every point where the law is "
+        "evaluated, i.e. the four RK4 stages of every step in `continuous` mode (effort by the RK4 rule (I14), "
+        "chattering over consecutive evaluations (I15)); \"t_n\": at the samples only (effort by the trapezoid rule "
+        "(I9), chattering (I10)). In `sampled` mode the two chattering columns are equal. "
+        "Data: `sets.csv`.\n\n"
+        "| set | effort, stages (N² s) | chattering, stages (N) | effort, t_n (N² s) | chattering, t_n (N) |\n"
+        "|---|---:|---:|---:|---:|\n";
   for (const auto& id : kAll)
-    md << "| " << d.set(id).label << " | " << fmt("%.4g", d.set_num(id, "control_effort_N2s")) << " | "
-       << fmt("%.4g", d.set_num(id, "chattering_N")) << " |\n";
+    md << "| " << d.set(id).label << " | " << fmt("%.4g", d.set_num(id, "control_effort_stages_N2s")) << " | "
+       << fmt("%.4g", d.set_num(id, "chattering_stages_N")) << " | "
+       << fmt("%.4g", d.set_num(id, "control_effort_samples_N2s")) << " | "
+       << fmt("%.4g", d.set_num(id, "chattering_samples_N")) << " |\n";
+  md << "\nPeak applied force max_k |τ_k,i| over every evaluation of the law (I16), the thrust each set needs "
+        "(the scenario sets no limit unless `actuator.tau_max_*` > 0):\n\n"
+        "| set | surge (N) | sway (N) | yaw (N·m) |\n|---|---:|---:|---:|\n";
+  for (const auto& id : kAll)
+    md << "| " << d.set(id).label << " | " << fmt("%.4g", d.set_num(id, "peak_tau_surge_N")) << " | "
+       << fmt("%.4g", d.set_num(id, "peak_tau_sway_N")) << " | " << fmt("%.4g", d.set_num(id, "peak_tau_yaw_Nm"))
+       << " |\n";
   md << "\n";
 }
 

@@ -1,11 +1,13 @@
 // The batched rollout (closed_loop/batch_rollout.hpp) is bit-identical to simulate() for every
 // member of a population: every index, the objective, the non-finite flag and
-// steps_completed, for each controller family and both controller modes, with a
+// steps_completed, the per-stage control indices (IndexScope::kStages, the default; and
+// kSamples, what tuning runs), for each controller family and both controller modes, with a
 // disturbance, ragged population sizes (tails of every chunk width) and diverging θ.
 // Doubles are compared by their bit patterns (EXPECT_EQ on the uint64), which is
 // EXPECT_EQ on the value but also well-defined for an index that overflowed to NaN.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -26,6 +28,11 @@ std::uint64_t bits(double x) {
   return b;
 }
 
+// The stage indices of a rollout that went non-finite can be NaN (∞ − ∞ between two
+// stages of the last step); which NaN (its sign bit) the scalar and the SIMD instruction
+// produce differs, and a NaN has no value to compare. Bits otherwise.
+std::uint64_t stage_bits(double x) { return std::isnan(x) ? 0x7ff8000000000000ULL : bits(x); }
+
 void expect_identical(const Indices<double>& scalar, const Indices<double>& batched, const std::string& what) {
   SCOPED_TRACE(what);
   EXPECT_EQ(bits(scalar.objective), bits(batched.objective));
@@ -37,8 +44,13 @@ void expect_identical(const Indices<double>& scalar, const Indices<double>& batc
     EXPECT_EQ(bits(scalar.channel[c].itse), bits(batched.channel[c].itse));
     EXPECT_EQ(bits(scalar.channel[c].rmse), bits(batched.channel[c].rmse));
   }
-  EXPECT_EQ(bits(scalar.control_effort), bits(batched.control_effort));
-  EXPECT_EQ(bits(scalar.chattering), bits(batched.chattering));
+  EXPECT_EQ(bits(scalar.control_effort_samples), bits(batched.control_effort_samples));
+  EXPECT_EQ(bits(scalar.chattering_samples), bits(batched.chattering_samples));
+  EXPECT_EQ(scalar.stage_indices, batched.stage_indices);
+  EXPECT_EQ(stage_bits(scalar.control_effort_stages), stage_bits(batched.control_effort_stages));
+  EXPECT_EQ(stage_bits(scalar.chattering_stages), stage_bits(batched.chattering_stages));
+  for (int c = 0; c < 3; ++c)
+    EXPECT_EQ(stage_bits(scalar.peak_abs_tau[c]), stage_bits(batched.peak_abs_tau[c])) << c;
   EXPECT_EQ(scalar.nonfinite, batched.nonfinite);
   EXPECT_EQ(scalar.steps_completed, batched.steps_completed);
 }
@@ -95,6 +107,22 @@ TEST_P(BatchRollout, MatchesSimulateBitForBitForEveryMember) {
     EXPECT_TRUE(batched[3].nonfinite);
     EXPECT_EQ(batched[3].objective, kNonFinitePenalty);
     EXPECT_LT(batched[3].steps_completed, s.steps());
+  }
+}
+
+TEST_P(BatchRollout, SampleScopeMatchesSimulateAndSkipsTheStageIndices) {
+  const auto [family, mode] = GetParam();
+  const Scenario s = short_disturbed(mode);
+  std::vector<Eigen::VectorXd> population = random_population(family, s, kBatchLanes + 3, 13);
+  population[1] = diverging_theta(family, s);
+  const std::vector<Indices<double>> lean = simulate_batch(family, s, population, 2, IndexScope::kSamples);
+  const std::vector<Indices<double>> all = simulate_batch(family, s, population, 2, IndexScope::kStages);
+  for (size_t m = 0; m < population.size(); ++m) {
+    expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), lean[m],
+                     "member " + std::to_string(m));
+    EXPECT_FALSE(lean[m].stage_indices);
+    EXPECT_TRUE(all[m].stage_indices);
+    EXPECT_EQ(bits(lean[m].objective), bits(all[m].objective)) << "member " << m;
   }
 }
 

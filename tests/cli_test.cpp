@@ -43,6 +43,12 @@ TEST(Simulate, JsonHasTheDocumentedShape) {
   EXPECT_FALSE(j["nonfinite"].get<bool>());
   EXPECT_TRUE(j["control_effort"].is_number());
   EXPECT_TRUE(j["chattering"].is_number());
+  EXPECT_EQ(j["chattering"], j["chattering_samples"]);
+  EXPECT_EQ(j["control_effort"], j["control_effort_samples"]);
+  EXPECT_TRUE(j["control_effort_stages"].is_number());
+  // Every sample is also an evaluation point: the per-stage sum is at least the t_n one.
+  EXPECT_GE(j["chattering_stages"].get<double>(), j["chattering_samples"].get<double>());
+  for (const char* c : {"surge_N", "sway_N", "yaw_Nm"}) EXPECT_GT(j["peak_abs_tau"][c].get<double>(), 0.0) << c;
 }
 
 TEST(Simulate, ScenarioFileGivesTheSameAsTheBuiltInDefaults) {

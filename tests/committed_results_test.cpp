@@ -32,8 +32,32 @@ TEST(CommittedResults, ReproductionSetsResimulateToTheirTableRows) {
     const ControllerFamily family = parse_family(sets.cell(r, "controller"));
     const Indices<double> got = simulate(family, Scenario{}, to_vector(p.at("params")));
     EXPECT_EQ(got.objective, sets.number(r, "itae_sum")) << sets.cell(r, "set");
-    EXPECT_EQ(got.chattering, sets.number(r, "chattering_N")) << sets.cell(r, "set");
+    EXPECT_EQ(got.chattering_samples, sets.number(r, "chattering_samples_N")) << sets.cell(r, "set");
+    EXPECT_EQ(got.chattering_stages, sets.number(r, "chattering_stages_N")) << sets.cell(r, "set");
+    EXPECT_EQ(got.control_effort_stages, sets.number(r, "control_effort_stages_N2s")) << sets.cell(r, "set");
+    EXPECT_EQ(got.peak_abs_tau[0], sets.number(r, "peak_tau_surge_N")) << sets.cell(r, "set");
+    EXPECT_EQ(got.peak_abs_tau[1], sets.number(r, "peak_tau_sway_N")) << sets.cell(r, "set");
+    EXPECT_EQ(got.peak_abs_tau[2], sets.number(r, "peak_tau_yaw_Nm")) << sets.cell(r, "set");
   }
+}
+
+// The disturbed runs (per-channel noise, the default) re-simulate too: seed 1 of every
+// level for the Table 3 SMC set.
+TEST(CommittedResults, ReproductionRobustnessRunsResimulate) {
+  const fs::path dir = kResults / "reproduction";
+  const CsvTable runs = CsvTable::read(dir / "robustness_runs.csv");
+  const nlohmann::json p = nlohmann::json::parse(read_file(dir / "params" / "paper-smc.json"));
+  int checked = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (runs.cell(r, "set") != "paper-smc" || runs.cell(r, "seed") != "1") continue;
+    Scenario s;
+    s.disturbance.level = runs.number(r, "level");
+    s.disturbance.seed = 1;
+    const Indices<double> got = simulate(parse_family("smc"), s, to_vector(p.at("params")));
+    EXPECT_EQ(got.objective, runs.number(r, "itae_sum")) << "level " << runs.cell(r, "level");
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
 }
 
 TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {

@@ -85,7 +85,12 @@ TEST(ControlSampling, BatchedRolloutIsBitIdenticalWithNoiseAndAControlPeriod) {
       for (int m = 0; m < 6; ++m) {
         const Indices<double> one = simulate(f, s, population[m]);
         EXPECT_EQ(one.objective, batch[m].objective) << f->name << " member " << m << " sampled " << sampled;
-        EXPECT_EQ(one.chattering, batch[m].chattering) << f->name << " member " << m;
+        EXPECT_EQ(one.chattering_samples, batch[m].chattering_samples) << f->name << " member " << m;
+        EXPECT_EQ(one.chattering_stages, batch[m].chattering_stages) << f->name << " member " << m;
+        EXPECT_EQ(one.control_effort_stages, batch[m].control_effort_stages) << f->name << " member " << m;
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(one.peak_abs_tau[c], batch[m].peak_abs_tau[c]) << f->name << " " << c;
+        // With a control period τ is held over 10 steps: the stage path adds no variation.
+        if (sampled) EXPECT_EQ(one.chattering_stages, one.chattering_samples) << f->name << " member " << m;
       }
     }
   }

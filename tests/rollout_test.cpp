@@ -49,8 +49,8 @@ TEST(Rollout, IsDeterministic) {
   const Indices<double> a = simulate(parse_family("sta"), s, theta);
   const Indices<double> b = simulate(parse_family("sta"), s, theta);
   EXPECT_EQ(a.objective, b.objective);
-  EXPECT_EQ(a.control_effort, b.control_effort);
-  EXPECT_EQ(a.chattering, b.chattering);
+  EXPECT_EQ(a.control_effort_samples, b.control_effort_samples);
+  EXPECT_EQ(a.chattering_samples, b.chattering_samples);
 }
 
 TEST(Rollout, DisturbanceSeedChangesTheRunAndLevelZeroIsNominal) {

@@ -37,6 +37,7 @@ std::vector<Mutation> mutations() {
       {"damping_scale", [](Scenario& s) { s.plant_damping_scale = 0.9; }},
       {"disturbance.level", [](Scenario& s) { s.disturbance.level = 50; }},
       {"disturbance.seed", [](Scenario& s) { s.disturbance.seed = 7; }},
+      {"disturbance.shared", [](Scenario& s) { s.disturbance.shared = true; }},
       {"current_speed", [](Scenario& s) { s.disturbance.current_speed_mps = 0.1 + 0.2; }},
       {"current_direction", [](Scenario& s) { s.disturbance.current_direction_rad = -0.0 - 1e-300; }},
       {"surface", [](Scenario& s) { s.surface = SurfaceKind::kIntegral; }},
