@@ -640,8 +640,10 @@ void write_chattering_claim(std::ostream& md, const Data& d) {
      << " on this index (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_stages_N"))
      << "). Taken at the samples t_n only (I10) the same sums are " << four("chattering_samples_N", " N")
      << " (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_samples_N"))
-     << "): in `continuous` mode SMC's sign() switches between the RK4 stages, where the samples do not look, so the "
-        "t_n figure misses most of its switching while the FSMC's gain jumps between steps are seen.\n";
+     << (d.run["scenario"]["mode"].get<std::string>() == "sampled"
+             ? "): in `sampled` mode, as here, τ is held over each step and the two sums are equal.\n"
+             : "): in `continuous` mode SMC's sign() switches between the RK4 stages, where the samples do not look, so "
+               "the t_n figure misses most of its switching while the FSMC's gain jumps between steps are seen.\n");
   md << "- **Control effort** ∫‖τ‖² dt by the RK4 rule over the stage values (I14): "
      << four("control_effort_stages_N2s", " N² s") << "; by the trapezoid rule over the samples (I9): "
      << four("control_effort_samples_N2s", " N² s") << ".\n";
@@ -869,7 +871,7 @@ void write_table4(std::ostream& md, const Data& d) {
      << " | " << f4(d.set_num("smc-pso", "itae_sum")) << " | " << f4(d.set_num("paper-sta-pso", "paper_itae_sum"))
      << " | " << f4(d.set_num("paper-sta-pso", "itae_sum")) << " | " << f4(d.set_num("sta-pso", "itae_sum")) << " | "
      << f4(d.set_num("fsmc-pso", "paper_itae_sum")) << " | " << f4(d.set_num("fsmc-pso", "itae_sum")) << " |\n\n";
-  md << "Control indices (beyond the paper; docs/indices.md §4). \"stages\": over every point where the law is "
+  md << "Control indices (beyond the paper; docs/indices.md, section 4). \"stages\": over every point where the law is "
         "evaluated, i.e. the four RK4 stages of every step in `continuous` mode (effort by the RK4 rule (I14), "
         "chattering over consecutive evaluations (I15)); \"t_n\": at the samples only (effort by the trapezoid rule "
         "(I9), chattering (I10)). In `sampled` mode the two chattering columns are equal. "

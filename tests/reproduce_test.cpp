@@ -105,7 +105,12 @@ TEST(Reproduce, ReportNamesEverySpecSection7ItemAndTheRunSettings) {
            "validated",                                    // validated cost beside found cost
            "do the paper's claims hold here?",             // the verdict
            "Scenario choices", "sign(0)", "exact centroid", "proportional", "continuous",
-           "figures/fig05_pso_convergence.png", "figures/fig14_robustness.png"}) {
+           "figures/fig05_pso_convergence.png", "figures/fig14_robustness.png",
+           "chattering, stages (N)", "chattering, t_n (N)",  // both chattering figures, clearly named
+           "Peak applied force", "Thrust the results need",  // peak forces and what the winners need
+           "tests this implementation",                      // the verdict's scope
+           "k_x (L, M, H)",                                  // FSMC peaks as stored and as used
+           "disturbance.shared"}) {
     EXPECT_NE(md.find(must), std::string::npos) << "report lacks: " << must;
   }
 }
