@@ -12,9 +12,9 @@ namespace auvtune {
 namespace {
 
 template <template <typename> class Law>
-Indices<double> simulate_law(const Scenario& scenario, const double* theta, Trace* trace, int trace_every,
+Indices<double> simulate_law(const Scenario& scenario, const double* theta, const SampleSink* sink, int trace_every,
                              IndexScope scope) {
-  return rollout<double, Law>(scenario, theta, trace, trace_every, scope);
+  return rollout_to<double, Law>(scenario, theta, sink, trace_every, scope);
 }
 
 template <template <typename> class Law>
@@ -127,8 +127,15 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                          Trace* trace, int trace_every, IndexScope scope) {
+  if (!trace) return simulate_to(family, scenario, theta, nullptr, trace_every, scope);
+  const SampleSink keep = [trace](const TraceRow& row) { trace->push_back(row); };
+  return simulate_to(family, scenario, theta, &keep, trace_every, scope);
+}
+
+Indices<double> simulate_to(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
+                            const SampleSink* sink, int trace_every, IndexScope scope) {
   check_parameters(family, scenario, theta);
-  Indices<double> r = family->simulate(scenario, theta.data(), trace, trace_every, scope);
+  Indices<double> r = family->simulate(scenario, theta.data(), sink, trace_every, scope);
   score_nonfinite_objective(&r);
   return r;
 }

@@ -24,7 +24,7 @@ struct ControllerFamilyInfo {
   int dimension = 0;        // length of θ
   ParameterSpec (*parameters)(const ControllerSettings&) = nullptr;
   // One double rollout (what `simulate` and every objective evaluation run).
-  Indices<double> (*simulate)(const Scenario&, const double* theta, Trace* trace, int trace_every,
+  Indices<double> (*simulate)(const Scenario&, const double* theta, const SampleSink* sink, int trace_every,
                               IndexScope scope) = nullptr;
   // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
   // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane.
@@ -73,5 +73,8 @@ void check_parameters(ControllerFamily family, const Scenario& scenario, const E
 Indices<double> simulate(ControllerFamily family, const Scenario& scenario,
                          const Eigen::VectorXd& theta, Trace* trace = nullptr, int trace_every = 1,
                          IndexScope scope = IndexScope::kStages);
+// The same, each traced sample passed to `sink` (if not null) as the rollout goes.
+Indices<double> simulate_to(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
+                            const SampleSink* sink, int trace_every = 1, IndexScope scope = IndexScope::kStages);
 
 }  // namespace auvtune
