@@ -637,8 +637,10 @@ void write_chattering_claim(std::ostream& md, const Data& d) {
   md << "- **\"FSMC-PSO reduces chattering compared to SMC and SMC-PSO\"** — chattering Σ_k ‖τ_k − τ_{k−1}‖₁ over "
         "every evaluation of the law (each RK4 stage, docs/indices.md (I15)): "
      << four("chattering_stages_N", " N") << "; " << (holds ? "the claim holds" : "the claim does not hold")
-     << " on this index (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_stages_N"))
-     << "). Taken at the samples t_n only (I10) the same sums are " << four("chattering_samples_N", " N")
+     << " on this index, FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_stages_N")) << " and FSMC-PSO / SMC-PSO = "
+     << fmt("%.3g", d.set_num("fsmc-pso", "chattering_stages_N") / d.set_num("smc-pso", "chattering_stages_N"))
+     << " (a ratio near 1 is no clear reduction either way)"
+     << ". Taken at the samples t_n only (I10) the same sums are " << four("chattering_samples_N", " N")
      << " (FSMC-PSO / SMC = " << fmt("%.3g", ratio("chattering_samples_N"))
      << (d.run["scenario"]["mode"].get<std::string>() == "sampled"
              ? "): in `sampled` mode, as here, τ is held over each step and the two sums are equal.\n"
