@@ -129,8 +129,9 @@ TEST(FsmcScheduler, EveryVariantIsBitIdenticalOnTheLanesPath) {
         SCOPED_TRACE(v.id + (mode == ControllerMode::kSampled ? " sampled" : " continuous") +
                      " member " + std::to_string(m));
         EXPECT_EQ(bits(scalar.objective), bits(batched[m].objective));
-        EXPECT_EQ(bits(scalar.chattering), bits(batched[m].chattering));
-        EXPECT_EQ(bits(scalar.control_effort), bits(batched[m].control_effort));
+        EXPECT_EQ(bits(scalar.chattering_samples), bits(batched[m].chattering_samples));
+        EXPECT_EQ(bits(scalar.control_effort_samples), bits(batched[m].control_effort_samples));
+        EXPECT_EQ(bits(scalar.chattering_stages), bits(batched[m].chattering_stages));
         for (int c = 0; c < 3; ++c) EXPECT_EQ(bits(scalar.channel[c].ise), bits(batched[m].channel[c].ise));
       }
     }
@@ -260,7 +261,7 @@ TEST(LimitCycleStats, ChatteringEqualsTheRolloutIndexOnAFullTrace) {
   Trace trace;
   const Indices<double> r = simulate(parse_family("fsmc"), with({}, 0.5), some_theta(), &trace, 1);
   const LimitCycleStats st = limit_cycle_stats(trace);
-  EXPECT_NEAR(st.chattering_N, r.chattering, 1e-9 * r.chattering);
+  EXPECT_NEAR(st.chattering_N, r.chattering_samples, 1e-9 * r.chattering_samples);
 }
 
 TEST(LimitCycleStats, RefusesShortOrUnorderedTraces) {
