@@ -103,10 +103,10 @@ else()
 endif()
 # objectives/: θ ↦ ITAE sum of a closed-loop rollout, as a tuner objective (+ Jet gradient).
 auvtune_layer(objectives
-  SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp
+  SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp objectives/objective_spec.cpp
   DEPS auvtune_closed_loop auvtune_tuners Ceres::ceres)
 # problems/: suites of (family × scenario class × objective) with seeded instances.
-auvtune_layer(problems SOURCES problems/problem.cpp DEPS auvtune_objectives)
+auvtune_layer(problems SOURCES problems/problem.cpp problems/reference_value.cpp DEPS auvtune_objectives)
 # experiments/: tuning runs, tournaments, reproduction studies; write CSV/JSON.
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/trace_recorder.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
@@ -120,7 +120,7 @@ if(MPI_CXX_FOUND)
 endif()
 # reports/: tables, plots, markdown from the files experiments wrote (never simulate).
 auvtune_layer(reports
-  SOURCES reports/compare_report.cpp reports/compare_stats.cpp reports/report_reproduction.cpp
+  SOURCES reports/compare_report.cpp reports/compare_stats.cpp reports/report_reproduction.cpp reports/suite_report.cpp
   DEPS auvtune_experiments)
 # cli/: the auvtune command.
 auvtune_layer(cli

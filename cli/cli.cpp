@@ -42,6 +42,7 @@ ResolvedTarget resolve_target(const CLI::App& cmd, const TargetOptions& o) {
   t.scenario = p.scenario;
   t.problem = p.id;
   t.instance = p.instance;
+  t.objective = p.objective;
   return t;
 }
 

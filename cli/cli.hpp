@@ -3,6 +3,7 @@
 // Exit codes: 0 success, 2 bad input (the message names the offending value), 1 failure.
 #pragma once
 
+#include "objectives/objective_spec.hpp"
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct ResolvedTarget {
   Scenario scenario;
   std::string problem;  // empty unless --problem
   int instance = 0;     // 0 unless --problem
+  ObjectiveSpec objective;  // the problem's (default: the ITAE sum of `scenario`)
 };
 // Throws std::invalid_argument for --problem together with --controller or --scenario.
 ResolvedTarget resolve_target(const CLI::App& cmd, const TargetOptions& options);

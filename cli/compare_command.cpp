@@ -20,6 +20,9 @@
 #include "support/parse_number.hpp"
 #include "experiments/compare_plan.hpp"
 #include "reports/compare_report.hpp"
+#include "reports/suite_report.hpp"
+#include "problems/problem.hpp"
+#include "problems/reference_value.hpp"
 #include "experiments/compare_runner.hpp"
 #include "closed_loop/scenario_file.hpp"
 #include <nlohmann/json.hpp>
@@ -41,7 +44,8 @@ const std::vector<std::string> kQuickTuners = {"pso", "random_search", "nlopt:GN
                                                "nlopt:LN_BOBYQA", "ceres:trust_region_numeric"};
 
 // What compare writes into its directory (removed by --force; nothing else is touched).
-const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh", "plots", "compare.md", "compare.json"};
+const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh", "plots", "compare.md", "compare.json",
+                                                  "problems"};
 
 struct CompareOptions {
   std::string controllers = "all";
@@ -55,6 +59,8 @@ struct CompareOptions {
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
   std::string worker_run, fail_run, crash_run;
   std::vector<std::string> include;  // run directories of tuners that are not auvtune's
+  std::string suite, problem;         // --suite S / --problem ID: the tournament over suite problems
+  std::string instance;               // --instance K (default 1)
   ScenarioOptions scenario;
 };
 
@@ -125,11 +131,116 @@ CompareConfig make_config(const CompareOptions& o, const CLI::App& cmd) {
   return c;
 }
 
+// `compare --suite S` / `--problem ID`: one tournament per (problem, instance) in
+// DIR/problems/<suite>_<family>/instance-<k>, then the suite report (reports/suite_report.hpp).
+void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
+  if (!o.suite.empty() && !o.problem.empty()) throw std::invalid_argument("--suite and --problem exclude each other");
+  for (const char* other : {"--controllers", "--scenario", "--include", "--report-only"})
+    if (cmd.count(other))
+      throw std::invalid_argument(std::string(other) + " does not go with " + (o.suite.empty() ? "--problem" : "--suite") +
+                                  " (the problems give the controllers and scenarios)");
+  if (mpi_launched()) throw std::invalid_argument("--suite/--problem run in worker processes, not under MPI");
+  const int instance = cmd.count("--instance") ? static_cast<int>(parse_integer("--instance", o.instance, 1)) : 1;
+  CompareOptions base_options = o;
+  base_options.controllers = "smc";
+  const CompareConfig base = make_config(base_options, cmd);
+  std::vector<std::string> ids;
+  if (!o.suite.empty()) {
+    for (ControllerFamily f : load_suite(o.suite).families) ids.push_back(o.suite + "/" + f->name);
+  } else {
+    ids.push_back(o.problem);
+  }
+  const int threads = cmd.count("--threads") ? static_cast<int>(parse_integer("--threads", o.threads, 1, 1024))
+                                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  SuiteTournament suite;
+  suite.label = o.suite.empty() ? "problem " + o.problem + " (instance " + std::to_string(instance) + ")"
+                                : "suite " + o.suite + " (instance " + std::to_string(instance) + ")";
+  suite.out_dir = o.out_dir.empty() ? std::filesystem::path() : std::filesystem::path(o.out_dir);
+  for (const std::string& id : ids) {  // every problem resolved (bad input: exit 2) before any work
+    const Problem p = make_problem(id, instance, base.overrides);
+    CompareConfig c = base;
+    c.controllers = {p.family};
+    c.scenario = p.scenario;
+    c.problem = p.id;
+    c.instance = p.instance;
+    c.objective = p.objective;
+    if (const std::optional<ReferenceValue> ref = find_reference_value(p.id, p.instance)) {
+      c.f_ref = ref->f_ref;
+      c.f_ref_source = ref->source;
+    }
+    suite.problems.push_back(std::move(c));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+  std::unique_ptr<DirectoryLock> lock;
+  if (suite.out_dir.empty()) {
+    if (o.resume) throw std::invalid_argument("--resume needs --out DIR, the directory of the tournament");
+    if (o.force) throw std::invalid_argument("--force needs --out DIR, the directory to replace");
+    suite.out_dir = claim_default_output_dir("compare");
+    lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
+  } else {
+    check_output_dir(suite.out_dir, true, false);
+    std::filesystem::create_directories(suite.out_dir);
+    lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
+    check_output_dir(suite.out_dir, o.resume, o.force);
+    if (o.force) remove_owned_entries(suite.out_dir, kCompareOutputs);
+  }
+  for (CompareConfig& c : suite.problems) {
+    const std::string family = family_name(c.controllers.front());
+    c.out_dir = suite.out_dir / "problems" / (c.problem.substr(0, c.problem.find('/')) + "_" + family) /
+                ("instance-" + std::to_string(c.instance));
+    if (o.resume) check_tournament(c);  // a --resume with other settings: exit 2 before any run
+  }
+  ReportSetup setup;
+  setup.execution = std::to_string(threads) + " worker process(es), one run each";
+  setup.threads = threads;
+  setup.plots = !o.no_plots;
+  setup.quiet = o.quiet;
+  int planned = 0, failed = 0;
+  for (const CompareConfig& c : suite.problems) {
+    const auto problem_start = std::chrono::steady_clock::now();
+    std::filesystem::create_directories(c.out_dir);
+    const std::vector<RunSpec> plan = plan_runs(c);
+    planned += static_cast<int>(plan.size());
+    std::vector<RunSpec> pending;
+    for (const RunSpec& r : plan) {
+      StagedDirectory::remove_leftovers(run_dir(c, r));
+      std::string unreadable;
+      if (run_state(c, r, &unreadable) != RunState::kFinished) pending.push_back(r);
+    }
+    write_tournament(c);
+    if (!o.quiet)
+      std::cerr << "compare: " << c.problem << " instance " << c.instance << ": " << plan.size() << " runs, "
+                << pending.size() << " to run; f_ref "
+                << (c.f_ref ? format_double(*c.f_ref) : std::string("missing (targets from the best found)")) << "\n";
+    run_in_processes(c, pending, threads, o.quiet);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - problem_start).count();
+    append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
+    ReportSetup quiet_setup = setup;
+    quiet_setup.quiet = true;
+    build_report(c, quiet_setup);
+    for (const RunSpec& r : plan) failed += run_state(c, r) == RunState::kFailed ? 1 : 0;
+  }
+  const int loaded = build_suite_report(suite, setup);
+  (void)start;
+  std::cout << "compare: " << loaded << "/" << planned << " runs in the report; wrote "
+            << (suite.out_dir / "compare.md").string() << std::endl;
+  if (failed > 0)
+    throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(planned) +
+                             " runs failed (see the problems' compare.md); --resume --out " + suite.out_dir.string() +
+                             " tries them again");
+}
+
 void run_compare(const CompareOptions& o, const CLI::App& cmd) {
   if (!o.worker_run.empty()) {  // a worker process: one run (its job on stdin), then exit
     run_worker_job(std::cin);
     return;
   }
+  if (!o.suite.empty() || !o.problem.empty()) {
+    run_suite_compare(o, cmd);
+    return;
+  }
+  if (cmd.count("--instance")) throw std::invalid_argument("--instance needs --suite or --problem");
   const MpiSession mpi;
   CompareConfig config = make_config(o, cmd);
   if (mpi.size() > 1) {  // every rank runs with rank 0's resolved scenario
@@ -270,6 +381,11 @@ void add_compare_command(CLI::App& app) {
                   "made with this tournament's scenario and budget; copied into --out and ranked with the tuners "
                   "(repeatable)");
   cmd->add_flag("--quiet", opt->quiet, "no progress lines");
+  cmd->add_option("--suite", opt->suite,
+                  "the tournament over every problem of this suite (`auvtune problems`), targets from its committed "
+                  "reference values; replaces --controllers/--scenario");
+  cmd->add_option("--problem", opt->problem, "the tournament on one suite problem <suite>/<controller>");
+  cmd->add_option("--instance", opt->instance, "instance of the --suite/--problem problems (default 1)");
   cmd->add_option("--worker-run", opt->worker_run)->group("");  // internal: one run in a worker process
   cmd->add_option("--fail-run", opt->fail_run)->group("");      // test hook: this run throws
   cmd->add_option("--crash-run", opt->crash_run)->group("");    // test hook: this run aborts

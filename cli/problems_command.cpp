@@ -26,7 +26,18 @@ nlohmann::json to_json(const Suite& suite, const Problem& p) {
   j["lower_bounds"] = std::vector<double>(p.parameters.lower.data(), p.parameters.lower.data() + p.dimension());
   j["upper_bounds"] = std::vector<double>(p.parameters.upper.data(), p.parameters.upper.data() + p.dimension());
   j["instances"] = suite.instances;
-  j["objective"] = "ITAE_x + ITAE_y + ITAE_psi";
+  j["objective"] = objective_kind(p.objective.kind).uses_effort
+                       ? "ITAE_x + ITAE_y + ITAE_psi + effort_weight * effort / effort_reference"
+                       : "ITAE_x + ITAE_y + ITAE_psi";
+  j["objective_kind"] = p.objective.kind;
+  if (objective_kind(p.objective.kind).uses_effort) {
+    j["effort_weight"] = p.objective.effort_weight;
+    j["effort_reference_n2s"] = p.objective.effort_reference_n2s;
+  }
+  // One evaluation = one θ; a set problem averages K rollouts (instance 1's set listed).
+  j["rollouts_per_evaluation"] = rollouts_per_evaluation(p);
+  if (!suite.base.empty()) j["base_suite"] = suite.base;
+  if (!p.set_instances.empty()) j["instance_1_averages_base_instances"] = p.set_instances;
   j["description"] = p.description;
   j["scenario_class"] = suite.scenario;
   return j;
@@ -49,7 +60,11 @@ void add_problems_command(CLI::App& app) {
         if (opt->json) {
           all.push_back(to_json(suite, p));
         } else {
-          std::cout << "  " << p.id << "  dim " << p.dimension() << "  " << p.family->description << "\n";
+          std::cout << "  " << p.id << "  dim " << p.dimension() << "  objective " << p.objective.kind
+                    << (rollouts_per_evaluation(p) > 1 ? " (mean of " + std::to_string(rollouts_per_evaluation(p)) +
+                                                             " rollouts)"
+                                                       : std::string())
+                    << "  " << p.family->description << "\n";
         }
       }
     }

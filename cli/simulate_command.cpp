@@ -11,6 +11,7 @@
 #include "paper/paper_data.hpp"
 #include "experiments/parameters_io.hpp"
 #include "objectives/auv_objective.hpp"
+#include "experiments/tuning_run.hpp"
 #include "closed_loop/scenario_file.hpp"
 
 namespace auvtune {
@@ -116,6 +117,17 @@ void add_simulate_command(CLI::App& app) {
       }
       j["params"] = std::vector<double>(p.theta.data(), p.theta.data() + p.theta.size());
       j.update(indices_to_json(r));
+      if (!target.objective.is_default()) {
+        // The problem's own objective (the indices above are of its first scenario): its
+        // value, and with a scenario set each scenario's value (K rollouts).
+        const AuvObjective problem_objective(family, scenario, AuvObjectiveOptions{}, target.objective);
+        std::vector<double> parts;
+        j["problem_objective"] = objective_json(target.objective);
+        j["problem_objective"]["value"] = problem_objective.evaluate_parts(p.theta, &parts);
+        const std::vector<std::string> names = part_names(target.objective);
+        for (std::size_t i = 0; i < names.size(); ++i) j["problem_objective"]["values"][names[i]] = parts[i];
+        j["problem_objective"]["rollouts"] = problem_objective.rollouts_per_evaluation();
+      }
       if (opt->gradient) {
         Scenario smoothed = scenario;
         smoothed.boundary_layer = gradient_boundary_layer;

@@ -88,6 +88,7 @@ void add_tune_command(CLI::App& app) {
     r.scenario = target.scenario;
     r.problem = target.problem;
     r.instance = target.instance;
+    r.objective = target.objective;
     r.tuner = opt->tuner;
     r.budget = static_cast<int>(parse_integer("--budget", opt->budget, 1));
     r.seed = parse_seed("--seed", opt->seed);
@@ -107,7 +108,8 @@ void add_tune_command(CLI::App& app) {
       recorder.emplace();
     } else {
       staged.emplace(opt->out_dir);
-      recorder.emplace(staged->path(), parameter_spec(r.family, r.scenario).dimension(), false);
+      recorder.emplace(staged->path(), parameter_spec(r.family, r.scenario).dimension(), false,
+                       part_names(r.objective));
     }
     const tuners::Summary s = run_tuning(r, progress.callback(), &*recorder);
     recorder->close();

@@ -56,6 +56,9 @@ TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   TuningRequest r;
   r.family = run.family;
   r.scenario = config.scenario;
+  r.problem = config.problem;
+  r.instance = config.instance;
+  r.objective = config.objective;
   r.tuner = run.tuner;
   r.budget = config.budget;
   r.seed = static_cast<std::uint64_t>(run.seed);
@@ -159,6 +162,14 @@ nlohmann::json tournament_key(const CompareConfig& config) {
   j["code_version"] = project_version();
   j["budget"] = config.budget;
   j["scenario"] = scenario_to_json(config.scenario);
+  if (!config.problem.empty()) {  // a problem's tournament: also its objective (as runs key it)
+    j["problem"] = config.problem;
+    j["instance"] = config.instance;
+    TuningRequest r;
+    r.scenario = config.scenario;
+    r.objective = config.objective;
+    if (run_key(r).contains("objective")) j["objective"] = run_key(r)["objective"];
+  }
   return j;
 }
 
@@ -280,7 +291,7 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     // streams into it as the run goes, so memory does not grow with the budget.
     StagedDirectory staged(run_dir(config, run));
     TraceRecorder recorder(staged.path(), parameter_spec(request.family, request.scenario).dimension(),
-                           /*best_so_far_csv=*/true);
+                           /*best_so_far_csv=*/true, part_names(request.objective));
     const tuners::Summary s = run_tuning(request, {}, &recorder);
     recorder.close();
     write_file_atomically(staged.path() / "summary.json",

@@ -25,6 +25,7 @@
 #include "closed_loop/controller_family.hpp"
 #include "closed_loop/scenario.hpp"
 #include "experiments/tuning_run.hpp"
+#include "objectives/objective_spec.hpp"
 #include "tuners/objective.hpp"
 
 namespace auvtune {
@@ -45,6 +46,16 @@ struct CompareConfig {
   // Python optimiser through auvtune.Run, docs/python.md) and brought in by `--include`;
   // compare never runs them, and treats them as stochastic (one run per seed).
   std::vector<std::string> included_tuners;
+  // A tournament on one suite problem (`compare --problem`, and each problem of `compare
+  // --suite`): its id and instance, its objective (objectives/objective_spec.hpp; the
+  // default: the ITAE sum of `scenario`), and its committed reference value f_ref, from
+  // which the targets are set (f_ref · (1 + ε)); without one, the best found is used and the
+  // report says so.
+  std::string problem;
+  int instance = 0;
+  ObjectiveSpec objective;
+  std::optional<double> f_ref;
+  std::string f_ref_source;  // how f_ref was found, for the report
   // Test hooks (hidden options): the run "<controller>/<tuner>/<seed>" throws / aborts.
   std::string fail_run, crash_run;
 };

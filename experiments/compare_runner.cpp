@@ -51,6 +51,16 @@ nlohmann::json worker_job(const CompareConfig& config, const RunSpec& run) {
   j["out_dir"] = config.out_dir.string();
   j["budget"] = config.budget;
   j["scenario"] = scenario_assignments(config.scenario);
+  // The problem's objective, its scenario set as assignments too (nothing is re-read).
+  j["problem"] = config.problem;
+  j["instance"] = config.instance;
+  j["objective"] = {{"kind", config.objective.kind},
+                    {"effort_weight", config.objective.effort_weight},
+                    {"effort_reference_n2s", config.objective.effort_reference_n2s},
+                    {"part_labels", config.objective.part_labels}};
+  nlohmann::json set = nlohmann::json::array();
+  for (const Scenario& s : config.objective.scenario_set) set.push_back(scenario_assignments(s));
+  j["objective"]["scenario_set"] = set;
   j["fail_run"] = config.fail_run;
   j["crash_run"] = config.crash_run;
   return j;
@@ -63,6 +73,17 @@ bool run_worker_job(std::istream& in) {
   config.out_dir = j.at("out_dir").get<std::string>();
   config.budget = j.at("budget").get<int>();
   config.scenario = load_scenario("", j.at("scenario").get<std::vector<std::string>>());
+  config.problem = j.value("problem", std::string());
+  config.instance = j.value("instance", 0);
+  if (j.contains("objective")) {
+    const nlohmann::json& o = j["objective"];
+    config.objective.kind = o.at("kind").get<std::string>();
+    config.objective.effort_weight = o.at("effort_weight").get<double>();
+    config.objective.effort_reference_n2s = o.at("effort_reference_n2s").get<double>();
+    config.objective.part_labels = o.at("part_labels").get<std::vector<std::string>>();
+    for (const nlohmann::json& a : o.at("scenario_set"))
+      config.objective.scenario_set.push_back(load_scenario("", a.get<std::vector<std::string>>()));
+  }
   config.fail_run = j.value("fail_run", std::string());
   config.crash_run = j.value("crash_run", std::string());
   const RunSpec run = parse_run_id(j.at("run").get<std::string>());

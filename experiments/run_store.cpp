@@ -102,6 +102,19 @@ json run_key(const TuningRequest& r) {
   j["bounds"] = bounds;
   j["gradient_boundary_layer"] = r.gradient_boundary_layer;
   j["scenario"] = scenario_to_json(r.scenario);
+  // Only a non-default objective is named, so the keys of ITAE-sum runs (the committed
+  // references) stay what they were.
+  if (!r.objective.is_default()) {
+    json o;
+    o["kind"] = r.objective.kind;
+    o["effort_weight"] = r.objective.effort_weight;
+    o["effort_reference_n2s"] = r.objective.effort_reference_n2s;
+    json set = json::array();
+    for (const Scenario& s : r.objective.scenario_set) set.push_back(scenario_to_json(s));
+    o["scenario_set"] = set;
+    o["part_labels"] = r.objective.part_labels;
+    j["objective"] = o;
+  }
   return j;
 }
 

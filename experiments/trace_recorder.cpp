@@ -15,10 +15,11 @@ std::string best_so_far_line(const tuners::TraceRow& row) {
 
 }  // namespace
 
-TraceRecorder::TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv)
-    : trace_(std::make_unique<AtomicFileWriter>(dir / "trace.csv")) {
+TraceRecorder::TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv,
+                             std::vector<std::string> part_names)
+    : trace_(std::make_unique<AtomicFileWriter>(dir / "trace.csv")), part_columns_(part_names.size()) {
   std::ostringstream header;
-  tuners::write_trace_csv_header(header, dimension);
+  tuners::write_trace_csv_header(header, dimension, part_names);
   trace_->write(header.str());
   if (best_so_far_csv) {
     best_ = std::make_unique<AtomicFileWriter>(dir / "best_so_far.csv");
@@ -39,7 +40,7 @@ void TraceRecorder::add(const tuners::TraceRow& row) {
   if (row.value == kNonFinitePenalty) ++nonfinite_;
   if (trace_) {
     std::ostringstream os;
-    tuners::write_trace_csv_row(os, row);
+    tuners::write_trace_csv_row(os, row, part_columns_);
     trace_->write(os.str());
   }
   if (best_) {

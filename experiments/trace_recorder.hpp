@@ -19,7 +19,10 @@ class TraceRecorder {
   // Only counts (no files): what `tune` without --out needs.
   TraceRecorder() = default;
   // Streams DIR/trace.csv for `dimension` coordinates, and DIR/best_so_far.csv if asked.
-  TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv);
+  // `part_names`: the objective's parts (Objective::part_names()), written as extra
+  // value_<name> columns after the theta columns (tuners/trace.hpp).
+  TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv,
+                std::vector<std::string> part_names = {});
 
   // For TunerRunOptions::trace_output: rows go here only (Summary::trace stays empty).
   tuners::TraceOutput output();
@@ -36,6 +39,7 @@ class TraceRecorder {
   void add(const tuners::TraceRow& row);
 
   std::unique_ptr<AtomicFileWriter> trace_, best_;
+  std::size_t part_columns_ = 0;
   int rows_ = 0;
   int nonfinite_ = 0;
   double last_best_written_ = 0.0;

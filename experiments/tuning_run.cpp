@@ -40,7 +40,8 @@ namespace {
 class BoundedAuvObjective : public AuvObjective {
  public:
   BoundedAuvObjective(const TuningRequest& r)
-      : AuvObjective(r.family, r.scenario, AuvObjectiveOptions{.gradient_boundary_layer = r.gradient_boundary_layer}) {
+      : AuvObjective(r.family, r.scenario, AuvObjectiveOptions{.gradient_boundary_layer = r.gradient_boundary_layer},
+                     r.objective) {
     bounds_ = AuvObjective::bounds();
     const std::vector<std::string> n = names();
     for (const BoundOverride& b : r.bounds) {
@@ -110,6 +111,9 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   // Unknown tuner or option: invalid_argument before any work.
   tuners::check_tuner_options(request.tuner, request.tuner_options);
   const BoundedAuvObjective objective(request);
+  if (tuners::tuner_info(request.tuner).uses_gradient && !objective.has_gradient())
+    throw std::invalid_argument("tuner '" + request.tuner + "' needs gradients, which objective '" +
+                                request.objective.kind + "' does not provide; choose a derivative-free tuner");
   tuners::TunerRunOptions run;
   run.budget = request.budget;
   run.seed = request.seed;
@@ -150,6 +154,10 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,
   j["best_cost"] = s.best_cost;
   j["initial_cost"] = s.initial_cost;
   j["evaluations_used"] = s.evaluations_used;
+  // One evaluation is one θ; with a scenario set it is K rollouts (objective_spec.hpp).
+  j["objective"] = objective_json(r.objective);
+  j["rollouts_per_evaluation"] = objective.rollouts_per_evaluation();
+  j["rollouts_used"] = static_cast<long long>(s.evaluations_used) * objective.rollouts_per_evaluation();
   // Rollouts whose state or objective went non-finite score exactly the penalty (docs/indices.md):
   // count them.
   if (!nonfinite_rollouts) {
@@ -172,10 +180,23 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,
   return j;
 }
 
+nlohmann::json objective_json(const ObjectiveSpec& o) {
+  nlohmann::json j;
+  j["kind"] = o.kind;
+  if (objective_kind(o.kind).uses_effort) {
+    j["effort_weight"] = o.effort_weight;
+    j["effort_reference_n2s"] = o.effort_reference_n2s;
+  }
+  if (!o.scenario_set.empty()) j["parts"] = part_names(o);
+  return j;
+}
+
 void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summary& summary,
                           const TuningRequest& request) {
   std::ostringstream trace;
-  tuners::write_trace_csv(trace, summary.trace);
+  const std::vector<std::string> parts = part_names(request.objective);
+  tuners::write_trace_csv_header(trace, summary.trace.empty() ? 0 : summary.trace.front().theta.size(), parts);
+  for (const tuners::TraceRow& row : summary.trace) tuners::write_trace_csv_row(trace, row, parts.size());
   write_file_atomically(dir / "trace.csv", trace.str());
   write_file_atomically(dir / "summary.json", summary_to_json(summary, request).dump(2) + "\n");
 }

@@ -11,6 +11,7 @@
 
 #include "closed_loop/controller_family.hpp"
 #include "experiments/trace_recorder.hpp"
+#include "objectives/objective_spec.hpp"
 #include "tuners/tuner_options.hpp"
 #include "tuners/tuner.hpp"
 
@@ -26,6 +27,9 @@ struct TuningRequest {
   Scenario scenario;
   std::string problem;  // suite problem id, if the run is one (summary.json records it)
   int instance = 0;
+  // What is minimised (objectives/objective_spec.hpp): the problem's; default the ITAE sum
+  // of `scenario` alone. A scenario set makes every evaluation K rollouts.
+  ObjectiveSpec objective;
   std::string tuner = "pso";
   tuners::OptionMap tuner_options;  // `--opt key=value`, read by the tuner's entry
   int budget = 5000;
@@ -53,6 +57,9 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
 // `nonfinite_rollouts`: counted by the run's TraceRecorder; without it, from summary.trace.
 nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request,
                                std::optional<int> nonfinite_rollouts = std::nullopt);
+
+// The objective as summary.json records it: kind, effort terms if used, part names if a set.
+nlohmann::json objective_json(const ObjectiveSpec& objective);
 
 // DIR/summary.json and DIR/trace.csv, each complete or absent.
 void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summary& summary,

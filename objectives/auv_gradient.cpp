@@ -12,11 +12,14 @@ namespace auvtune {
 namespace {
 
 template <int N, template <typename> class Controller>
-double jet_gradient(const Scenario& scenario, const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) {
+double jet_gradient(const Scenario& scenario, double effort_per_n2s, const Eigen::VectorXd& theta,
+                    Eigen::VectorXd* gradient) {
   using J = ceres::Jet<double, N>;
   J theta_jet[N];
   for (int i = 0; i < N; ++i) theta_jet[i] = J(theta[i], i);
-  const Indices<J> r = rollout<J, Controller>(scenario, theta_jet);
+  Indices<J> r = rollout<J, Controller>(scenario, theta_jet);
+  // f_s = ITAE sum + (w / E_ref) ∫‖τ‖² dt (objectives/objective_spec.hpp); weight 0: the ITAE sum.
+  if (effort_per_n2s != 0.0 && !r.nonfinite) r.objective = r.objective + J(effort_per_n2s) * r.control_effort;
   gradient->resize(N);
   if (r.nonfinite || !std::isfinite(r.objective.a)) {  // scored as simulate() scores it
     gradient->setZero();
@@ -32,11 +35,11 @@ double jet_gradient(const Scenario& scenario, const Eigen::VectorXd& theta, Eige
 }
 
 template <template <typename> class... Laws>
-double dispatch(LawList<Laws...>, ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
-                Eigen::VectorXd* gradient) {
+double dispatch(LawList<Laws...>, ControllerFamily family, const Scenario& scenario, double effort_per_n2s,
+                const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) {
   double value = 0.0;
   const bool found = ((family->name == Laws<double>::kName
-                           ? (value = jet_gradient<Laws<double>::kParameters, Laws>(scenario, theta, gradient), true)
+                           ? (value = jet_gradient<Laws<double>::kParameters, Laws>(scenario, effort_per_n2s, theta, gradient), true)
                            : false) ||
                       ...);
   if (!found) throw std::logic_error("no Jet rollout registered for controller " + family->name);
@@ -48,7 +51,14 @@ double dispatch(LawList<Laws...>, ControllerFamily family, const Scenario& scena
 double objective_gradient(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                           Eigen::VectorXd* gradient) {
   check_parameters(family, scenario, theta);
-  return dispatch(RegisteredLaws{}, family, scenario, theta, gradient);
+  return dispatch(RegisteredLaws{}, family, scenario, 0.0, theta, gradient);
+}
+
+double objective_gradient(ControllerFamily family, const Scenario& scenario, const ObjectiveSpec& spec,
+                          const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) {
+  check_parameters(family, scenario, theta);
+  const double effort = objective_kind(spec.kind).uses_effort ? spec.effort_weight / spec.effort_reference_n2s : 0.0;
+  return dispatch(RegisteredLaws{}, family, scenario, effort, theta, gradient);
 }
 
 }  // namespace auvtune

@@ -1,22 +1,58 @@
 #include "objectives/auv_objective.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "closed_loop/batch_rollout.hpp"
 
 namespace auvtune {
 
 AuvObjective::AuvObjective(ControllerFamily family, Scenario scenario, AuvObjectiveOptions options)
+    : AuvObjective(family, std::move(scenario), std::move(options), ObjectiveSpec{}) {}
+
+AuvObjective::AuvObjective(ControllerFamily family, Scenario scenario, AuvObjectiveOptions options,
+                           ObjectiveSpec spec)
     : family_(family),
       scenario_(std::move(scenario)),
-      gradient_scenario_(scenario_),
       options_(std::move(options)),
+      objective_(std::move(spec)),
       spec_(parameter_spec(family_, scenario_)) {
-  gradient_scenario_.boundary_layer = options_.gradient_boundary_layer;
+  validate_objective_spec(objective_);
+  uses_effort_ = objective_kind(objective_.kind).uses_effort;
+  scenarios_ = objective_.scenario_set.empty() ? std::vector<Scenario>{scenario_} : objective_.scenario_set;
+  for (const Scenario& s : scenarios_) {
+    const ParameterSpec other = parameter_spec(family_, s);
+    if (other.lower != spec_.lower || other.upper != spec_.upper)
+      throw std::invalid_argument("objective: scenario '" + s.name + "' of the set gives controller " + family_->name +
+                                  " other parameter bounds than '" + scenario_.name + "'");
+  }
+  gradient_scenarios_ = scenarios_;
+  for (Scenario& s : gradient_scenarios_) s.boundary_layer = options_.gradient_boundary_layer;
+}
+
+double AuvObjective::mean_of(const std::vector<double>& parts) {
+  if (parts.size() == 1) return parts[0];
+  double sum = 0.0;
+  for (double p : parts) sum += p;  // fixed order: deterministic
+  return sum / static_cast<double>(parts.size());
+}
+
+double AuvObjective::value_on(const Scenario& s, const Eigen::VectorXd& theta) const {
+  const Indices<double> r = simulate(family_, s, theta);
+  if (!uses_effort_) return r.objective;  // exactly the paper's objective
+  return scenario_value(objective_, r);
 }
 
 double AuvObjective::evaluate(const Eigen::VectorXd& theta) const {
-  return simulate(family_, scenario_, theta).objective;
+  if (scenarios_.size() == 1) return value_on(scenarios_[0], theta);
+  std::vector<double> parts;
+  return evaluate_parts(theta, &parts);
+}
+
+double AuvObjective::evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const {
+  parts->clear();
+  for (const Scenario& s : scenarios_) parts->push_back(value_on(s, theta));
+  return mean_of(*parts);
 }
 
 // The population in chunks of kBatchLanes SIMD lanes spread over `threads` OpenMP threads
@@ -24,14 +60,41 @@ double AuvObjective::evaluate(const Eigen::VectorXd& theta) const {
 // the result depends neither on `threads` nor on how the population is chunked.
 void AuvObjective::evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                                   int threads) const {
-  const std::vector<Indices<double>> indices = simulate_batch(family_, scenario_, population, threads);
-  values->resize(indices.size());
-  for (size_t i = 0; i < indices.size(); ++i) (*values)[i] = indices[i].objective;
+  std::vector<std::vector<double>> parts;
+  evaluate_batch_parts(population, values, &parts, threads);
 }
 
+void AuvObjective::evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                                        std::vector<std::vector<double>>* parts, int threads) const {
+  parts->assign(population.size(), {});
+  for (const Scenario& s : scenarios_) {
+    const std::vector<Indices<double>> indices = simulate_batch(family_, s, population, threads);
+    for (size_t i = 0; i < indices.size(); ++i)
+      (*parts)[i].push_back(uses_effort_ ? scenario_value(objective_, indices[i]) : indices[i].objective);
+  }
+  values->resize(population.size());
+  for (size_t i = 0; i < population.size(); ++i) (*values)[i] = mean_of((*parts)[i]);
+  if (objective_.scenario_set.empty()) parts->assign(population.size(), {});  // no parts without a set
+}
+
+std::vector<std::string> AuvObjective::part_names() const { return auvtune::part_names(objective_); }
+
 double AuvObjective::evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const {
-  const double surrogate = objective_gradient(family_, gradient_scenario_, theta, gradient);
-  if (gradient_scenario_.boundary_layer == scenario_.boundary_layer) return surrogate;
+  if (!objective_kind(objective_.kind).has_gradient)
+    throw std::invalid_argument("objective '" + objective_.kind + "' has no gradient");
+  double value = 0.0;
+  gradient->setZero(theta.size());
+  for (const Scenario& s : gradient_scenarios_) {
+    Eigen::VectorXd g;
+    value += objective_gradient(family_, s, objective_, theta, &g);
+    *gradient += g;
+  }
+  const double k = static_cast<double>(gradient_scenarios_.size());
+  if (gradient_scenarios_.size() > 1) {
+    value /= k;
+    *gradient /= k;
+  }
+  if (options_.gradient_boundary_layer == scenario_.boundary_layer) return value;
   return evaluate(theta);
 }
 
@@ -40,9 +103,12 @@ tuners::ValidatedCost AuvObjective::validate(const Eigen::VectorXd& theta) const
   v.values.push_back(evaluate(theta));
   for (int component = 0; component < 3; ++component) {
     for (double delta : options_.validation_deltas) {
-      Scenario s = scenario_;
-      s.pose0[component] += delta;
-      v.values.push_back(simulate(family_, s, theta).objective);
+      std::vector<double> parts;
+      for (Scenario s : scenarios_) {  // every scenario of the set shifted alike
+        s.pose0[component] += delta;
+        parts.push_back(value_on(s, theta));
+      }
+      v.values.push_back(mean_of(parts));
     }
   }
   double sum = 0, lo = v.values[0], hi = v.values[0];

@@ -1,10 +1,13 @@
 // O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one nominal closed-loop rollout (docs/indices.md), for one
-// controller family, as the generic tuners::Objective every tuner minimises.
+// controller family, as the generic tuners::Objective every tuner minimises — or, with an
+// ObjectiveSpec (objectives/objective_spec.hpp), the ITAE sum plus weighted effort and/or
+// the mean over a set of K scenarios (one evaluation = one θ = K rollouts).
 #pragma once
 
 #include <memory>
 
 #include "closed_loop/controller_family.hpp"
+#include "objectives/objective_spec.hpp"
 #include "tuners/objective.hpp"
 
 namespace auvtune {
@@ -23,9 +26,15 @@ class AuvObjective : public tuners::Objective {
  public:
   // Bounds are the paper's (ParameterSpec) unless `bounds` is given.
   AuvObjective(ControllerFamily family, Scenario scenario, AuvObjectiveOptions options = {});
+  // With `spec` (validated; std::invalid_argument for a bad one). The bounds are those of
+  // `scenario` (every scenario of a set must share its family's parameter box).
+  AuvObjective(ControllerFamily family, Scenario scenario, AuvObjectiveOptions options, ObjectiveSpec spec);
 
   ControllerFamily family() const { return family_; }
   const Scenario& scenario() const { return scenario_; }
+  const ObjectiveSpec& spec() const { return objective_; }
+  // Rollouts per evaluation: K (1 without a scenario set).
+  int rollouts_per_evaluation() const { return static_cast<int>(scenarios_.size()); }
 
   int dimension() const override { return spec_.dimension(); }
   tuners::Bounds bounds() const override { return {spec_.lower, spec_.upper}; }
@@ -35,23 +44,39 @@ class AuvObjective : public tuners::Objective {
   void evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                       int threads) const override;
 
-  bool has_gradient() const override { return true; }
+  bool has_gradient() const override { return objective_kind(objective_.kind).has_gradient; }
   // Exact O(θ), and the gradient by forward-mode autodiff (ceres::Jet) through the same
   // templated rollout, of the law smoothed by options.gradient_boundary_layer.
   double evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const override;
 
   tuners::ValidatedCost validate(const Eigen::VectorXd& theta) const override;
 
+  // With a scenario set: one part per scenario (its f_s), named by spec().part_labels.
+  std::vector<std::string> part_names() const override;
+  double evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const override;
+  void evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                            std::vector<std::vector<double>>* parts, int threads) const override;
+
  private:
+  // The mean of `parts` (exactly parts[0] for K = 1).
+  static double mean_of(const std::vector<double>& parts);
+  double value_on(const Scenario& s, const Eigen::VectorXd& theta) const;
+
   ControllerFamily family_;
   Scenario scenario_;
-  Scenario gradient_scenario_;
   AuvObjectiveOptions options_;
+  ObjectiveSpec objective_;
+  bool uses_effort_ = false;
+  std::vector<Scenario> scenarios_;           // the K scenarios averaged (scenario_ alone for K = 1)
+  std::vector<Scenario> gradient_scenarios_;  // the same with the gradient's boundary layer
   ParameterSpec spec_;
 };
 
 // Gradient of O(θ) on `scenario` by Jets; returns O. Defined in auv_gradient.cpp.
 double objective_gradient(ControllerFamily family, const Scenario& scenario, const Eigen::VectorXd& theta,
                           Eigen::VectorXd* gradient);
+// The same for f_s of `spec`'s kind (the ITAE sum, or plus weighted effort) on `scenario`.
+double objective_gradient(ControllerFamily family, const Scenario& scenario, const ObjectiveSpec& spec,
+                          const Eigen::VectorXd& theta, Eigen::VectorXd* gradient);
 
 }  // namespace auvtune

@@ -89,7 +89,7 @@ Suite load_suite(const std::string& name) {
   for (const auto& [k, node] : t) {
     const std::string key(k.str());
     if (key != "name" && key != "description" && key != "families" && key != "instances" && key != "scenario" &&
-        key != "instance")
+        key != "instance" && key != "base" && key != "objective")
       fail(where, "unknown key '" + key + "'");
   }
   Suite s;
@@ -137,6 +137,56 @@ Suite load_suite(const std::string& name) {
     v.damping_scale = range(*in, "damping_scale", v.damping_scale, where);
     v.seeds = (*in)["seeds"].value_or(false);
   }
+  if (const toml::node* b = t.get("base")) {
+    const std::optional<std::string> base = b->value<std::string>();
+    if (!base || base->empty()) fail(where, "base must be the name of another suite");
+    if (*base == name) fail(where, "base must be another suite, got its own name '" + name + "'");
+    if (t.contains("scenario") || t.contains("instance"))
+      fail(where, "a suite with a base takes its scenarios from it: no [scenario] or [instance] table");
+    s.base = *base;
+  }
+  if (const toml::node* o = t.get("objective")) {
+    const toml::table* ot = o->as_table();
+    if (!ot) fail(where, "[objective] must be a table");
+    for (const auto& [k, node] : *ot) {
+      const std::string key(k.str());
+      if (key != "kind" && key != "effort_weight" && key != "effort_reference" && key != "set_size")
+        fail(where, "[objective] unknown key '" + key + "'");
+    }
+    SuiteObjective& so = s.objective;
+    so.kind = (*ot)["kind"].value_or(std::string("itae"));
+    so.effort_weight = (*ot)["effort_weight"].value_or(0.0);
+    so.effort_reference_n2s = (*ot)["effort_reference"].value_or(1.0);
+    ObjectiveSpec check;
+    check.kind = so.kind;
+    check.effort_weight = so.effort_weight;
+    check.effort_reference_n2s = so.effort_reference_n2s;
+    try {
+      validate_objective_spec(check);
+    } catch (const std::invalid_argument& e) {
+      fail(where, std::string("[objective] ") + e.what());
+    }
+    if (const toml::node* k = ot->get("set_size")) {
+      const std::optional<std::int64_t> K = k->value<std::int64_t>();
+      if (!K || *K < 1 || *K > 100) fail(where, "[objective] set_size must be an integer in [1, 100]");
+      if (s.base.empty()) fail(where, "[objective] set_size needs a base suite whose instances make the sets");
+      so.set_size = static_cast<int>(*K);
+    }
+  }
+  if (!s.base.empty()) {
+    const Suite base = load_suite(s.base);
+    if (!base.base.empty()) fail(where, "base suite '" + s.base + "' has a base itself; one level only");
+    for (ControllerFamily f : s.families)
+      if (std::find(base.families.begin(), base.families.end(), f) == base.families.end())
+        fail(where, "base suite '" + s.base + "' has no problem for controller " + f->name);
+    const int needed = s.objective.set_size > 0 ? 1 + s.instances * s.objective.set_size : s.instances;
+    if (needed > base.instances)
+      fail(where, "instances = " + std::to_string(s.instances) + " needs base instances up to " +
+                      std::to_string(needed) + ", but '" + s.base + "' has " + std::to_string(base.instances));
+    s.scenario = base.scenario;
+    s.variation = base.variation;
+    return s;
+  }
   // The class itself must be a valid scenario (named errors come from the one validator).
   try {
     (void)load_scenario("", s.scenario);
@@ -157,6 +207,30 @@ Problem make_problem(const std::string& id, int instance, const std::vector<std:
   if (instance < 1 || instance > suite.instances)
     throw std::invalid_argument("problem " + id + ": instance must be in [1, " + std::to_string(suite.instances) +
                                 "], got " + std::to_string(instance));
+  ObjectiveSpec objective;
+  objective.kind = suite.objective.kind;
+  objective.effort_weight = suite.objective.effort_weight;
+  objective.effort_reference_n2s = suite.objective.effort_reference_n2s;
+  if (!suite.base.empty()) {  // the scenarios are the base suite's instances
+    const std::string base_id = suite.base + "/" + family->name;
+    Problem p = make_problem(base_id, suite.objective.set_size > 0 ? 2 + (instance - 1) * suite.objective.set_size
+                                                                   : instance, overrides);
+    if (suite.objective.set_size > 0) {
+      for (int j = 0; j < suite.objective.set_size; ++j) {
+        const int k = 2 + (instance - 1) * suite.objective.set_size + j;
+        p.set_instances.push_back(k);
+        objective.scenario_set.push_back(k == p.instance ? p.scenario : make_problem(base_id, k, overrides).scenario);
+        objective.part_labels.push_back("instance_" + std::to_string(k));
+      }
+    }
+    validate_objective_spec(objective);
+    p.id = suite.name + "/" + family->name;
+    p.suite = suite.name;
+    p.instance = instance;
+    p.objective = objective;
+    p.description = family->description + "; " + suite.description;
+    return p;
+  }
   Scenario s = load_scenario("", suite.scenario);
   if (instance > 1) {
     const InstanceVariation& v = suite.variation;
@@ -186,6 +260,8 @@ Problem make_problem(const std::string& id, int instance, const std::vector<std:
   p.instance = instance;
   p.scenario = s;
   p.parameters = parameter_spec(family, s);
+  validate_objective_spec(objective);
+  p.objective = objective;
   p.description = family->description + "; " + suite.description;
   return p;
 }

@@ -18,6 +18,7 @@
 
 #include "closed_loop/controller_family.hpp"
 #include "closed_loop/scenario.hpp"
+#include "objectives/objective_spec.hpp"
 
 namespace auvtune {
 
@@ -32,13 +33,26 @@ struct InstanceVariation {
   bool seeds = false;  // disturbance.seed = 1000 + k, measurement.seed = 2000 + k
 };
 
+// The suite file's [objective] table (docs/problems.md).
+struct SuiteObjective {
+  std::string kind = "itae";        // objectives/objective_spec.hpp's registry
+  double effort_weight = 0.0;       // w
+  double effort_reference_n2s = 1.0;  // E_ref, N²·s
+  int set_size = 0;                 // K > 0: instance k is the mean over K instances of `base`
+};
+
 struct Suite {
   std::string name;
   std::string description;
   std::vector<ControllerFamily> families;
   int instances = 1;                   // instance ids 1..instances
+  // Another suite whose instances are this suite's scenarios (then [scenario] and
+  // [instance] are not allowed): without a set, instance k is base instance k; with
+  // objective.set_size = K, instance k averages base instances 2 + (k−1)K .. 1 + kK.
+  std::string base;
   std::vector<std::string> scenario;   // the class: key=value overrides of the paper scenario
   InstanceVariation variation;
+  SuiteObjective objective;
   std::string source;                  // the file it was read from
 };
 
@@ -49,6 +63,10 @@ struct Problem {
   int instance = 1;
   Scenario scenario;        // the instance's fully resolved scenario
   ParameterSpec parameters; // names and bounds of θ
+  // What is minimised: kind, effort terms and, for a set problem, its K scenarios (then
+  // `scenario` is the first of them) labelled "instance_<j>" by their base instances.
+  ObjectiveSpec objective;
+  std::vector<int> set_instances;  // base instances averaged (empty: none)
   std::string description;  // one line
   int dimension() const { return parameters.dimension(); }
 };
@@ -63,6 +81,11 @@ Suite load_suite(const std::string& name);
 // `overrides` (--set key=value) applied last. Throws std::invalid_argument naming an
 // unknown suite, family or an instance out of range.
 Problem make_problem(const std::string& id, int instance = 1, const std::vector<std::string>& overrides = {});
+
+// Rollouts per evaluation of a problem: K for a set problem, else 1.
+inline int rollouts_per_evaluation(const Problem& p) {
+  return p.objective.scenario_set.empty() ? 1 : static_cast<int>(p.objective.scenario_set.size());
+}
 
 // Every problem of a suite at instance 1, in the suite's family order.
 std::vector<Problem> suite_problems(const std::string& suite);

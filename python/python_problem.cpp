@@ -27,7 +27,8 @@ Problem make_checked(const std::string& id, int instance, const std::vector<std:
 PythonProblem::PythonProblem(const std::string& id, int instance, const std::vector<std::string>& overrides)
     : problem_(make_checked(id, instance, overrides)),
       overrides_(overrides),
-      objective_(std::make_unique<AuvObjective>(problem_.family, problem_.scenario)) {}
+      objective_(std::make_unique<AuvObjective>(problem_.family, problem_.scenario, AuvObjectiveOptions{},
+                                                problem_.objective)) {}
 
 std::string PythonProblem::label() const { return problem_label(problem_.id, problem_.instance); }
 

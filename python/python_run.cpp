@@ -55,6 +55,7 @@ TuningRequest request_of(const PythonProblem& problem, const RunOptions& options
   r.scenario = problem.problem().scenario;
   r.problem = problem.problem().id;
   r.instance = problem.problem().instance;
+  r.objective = problem.problem().objective;
   r.tuner = options.algorithm;
   r.budget = options.budget;
   r.seed = options.seed;

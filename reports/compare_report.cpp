@@ -268,10 +268,24 @@ struct Target {
   double value;
 };
 
-// The paper's PSO's median final cost (if PSO is in the tournament), and 1.1 and 1.01 x the
+// The reference value the targets and the ECDF are relative to: the committed f_ref of a
+// problem's tournament, else the best cost found by any tuner.
+double reference_value(const CompareConfig& config, const std::vector<TunerData>& tuners) {
+  return config.f_ref ? *config.f_ref : best_found_overall(tuners);
+}
+
+// With a committed f_ref: 2, 1.1 and 1.01 x f_ref (fixed whatever the tuners). Otherwise the
+// paper's PSO's median final cost (if PSO is in the tournament), and 1.1 and 1.01 x the
 // best cost found by any tuner.
-std::vector<Target> compute_targets(const std::vector<TunerData>& tuners) {
+std::vector<Target> compute_targets(const CompareConfig& config, const std::vector<TunerData>& tuners) {
   std::vector<Target> targets;
+  if (config.f_ref) {
+    const double f = *config.f_ref;
+    targets.push_back({"ref_x2", "2 x the reference value f_ref", 2.0 * f});
+    targets.push_back({"ref_x1.1", "1.1 x the reference value f_ref", 1.1 * f});
+    targets.push_back({"ref_x1.01", "1.01 x the reference value f_ref", 1.01 * f});
+    return targets;
+  }
   for (const TunerData& t : tuners)
     if (t.name == "pso" && !t.found().empty())
       targets.push_back({"pso_median", "paper PSO's median final cost", stats::median(t.found())});
@@ -396,16 +410,15 @@ ConvergenceCurves convergence_curves(const TunerData& t, int budget) {
 }
 
 // Fixed-target runtime ECDF (COCO / IOHprofiler): for targets f* (1 + ε), ε = 10 ... 1e-3
-// (log-spaced, f* = best found by any tuner), the fraction of (run, target) pairs reached
+// (log-spaced, f* = the committed f_ref of a problem's tournament, else the best found by any tuner), the fraction of (run, target) pairs reached
 // within e evaluations. Failed runs count as never reaching.
 struct Ecdf {
   std::vector<int> evals;                      // no rows if no tuner found a finite cost
   std::vector<std::vector<double>> fraction;  // [row][tuner]; NaN for a tuner without runs
 };
 
-Ecdf runtime_ecdf(const std::vector<TunerData>& tuners, int budget) {
+Ecdf runtime_ecdf(const std::vector<TunerData>& tuners, int budget, double best) {
   Ecdf ecdf;
-  const double best = best_found_overall(tuners);
   std::vector<double> eps;
   for (int i = 0; i <= 8; ++i) eps.push_back(std::pow(10.0, 1.0 - 0.5 * i));
   if (!std::isfinite(best)) return ecdf;
@@ -771,7 +784,11 @@ void write_ioh(const CompareConfig& config, const ControllerRuns& c) {
     const std::string data_rel = "data_f" + std::to_string(fid) + "_" + upper + "/IOHprofiler_f" +
                                  std::to_string(fid) + "_DIM" + std::to_string(dim) + ".dat";
     std::ostringstream dat, info;
-    info << "suite = 'auvtune', funcId = " << fid << ", funcName = '" << upper << "-ITAE', DIM = " << dim
+    // A problem's tournament names the problem (its suite, id and instance).
+    const std::string suite = config.problem.empty() ? "auvtune" : "auvtune-" + config.problem.substr(0, config.problem.find('/'));
+    const std::string func = config.problem.empty() ? upper + "-ITAE" : config.problem;
+    const int instance = config.instance > 0 ? config.instance : 1;
+    info << "suite = '" << suite << "', funcId = " << fid << ", funcName = '" << func << "', DIM = " << dim
          << ", maximization = 'F', algId = '" << t.name << "', algInfo = 'budget " << config.budget << ", "
          << (t.deterministic ? "deterministic: 1 run" : std::to_string(ok.size()) + " seeds") << "'\n%\n"
          << data_rel;
@@ -779,7 +796,7 @@ void write_ioh(const CompareConfig& config, const ControllerRuns& c) {
       dat << "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\"\n";
       for (size_t i = 0; i < r->eval.size(); ++i)
         dat << r->eval[i] << ' ' << format_double(r->value[i]) << ' ' << format_double(r->best[i]) << '\n';
-      info << ", 1:" << (r->eval.empty() ? 0 : r->eval.back()) << '|' << format_double(r->found_cost);
+      info << ", " << instance << ":" << (r->eval.empty() ? 0 : r->eval.back()) << '|' << format_double(r->found_cost);
     }
     info << '\n';
     write_file_atomically(dir / data_rel, dat.str());
@@ -962,7 +979,7 @@ ControllerReport build_controller_report(const CompareConfig& config, const Repo
   std::filesystem::create_directories(config.out_dir / "wall");
   std::ostringstream md;
 
-  const std::vector<Target> targets = compute_targets(tuners);
+  const std::vector<Target> targets = compute_targets(config, tuners);
   write_targets_table(files, targets);
   write_runs_tables(files, tuners);
 
@@ -972,7 +989,7 @@ ControllerReport build_controller_report(const CompareConfig& config, const Repo
   write_summary_markdown(md, tuners, summaries, targets);
 
   for (const TunerData& t : tuners) write_curve_tables(files, t, convergence_curves(t, config.budget));
-  write_ecdf_table(files, tuners, runtime_ecdf(tuners, config.budget));
+  write_ecdf_table(files, tuners, runtime_ecdf(tuners, config.budget, reference_value(config, tuners)));
 
   const Ranking ranking = rank_tuners(tuners, config.seeds);
   write_ranking_tables(files, tuners, ranking);
@@ -1011,6 +1028,20 @@ int build_report(const CompareConfig& config, const ReportSetup& setup) {
 
   std::ostringstream md;
   write_setup_markdown(md, config, setup, loaded, planned, sessions, run_wall);
+  if (!config.problem.empty()) {
+    md << "Problem `" << config.problem << "`, instance " << config.instance << ", objective `"
+       << config.objective.kind << "`";
+    if (!config.objective.scenario_set.empty())
+      md << " averaged over " << config.objective.scenario_set.size()
+         << " scenarios (one evaluation = one θ = that many rollouts)";
+    md << ". Targets are relative to ";
+    if (config.f_ref)
+      md << "the committed reference value f_ref = " << format_double(*config.f_ref) << " (" << config.f_ref_source
+         << "), so they do not move when tuners are added.\n\n";
+    else
+      md << "the best cost found in this tournament: **no committed f_ref** for this (problem, instance), so the "
+            "targets move with the tuners (flagged).\n\n";
+  }
   for (size_t i = 0; i < reports.size(); ++i) {
     md << "## " << family_name(config.controllers[i]) << "\n\n" << reports[i].markdown;
     write_plots_markdown(md, reports[i].runs.name, reports[i].slice);

@@ -42,6 +42,7 @@ EvaluationBudget::EvaluationBudget(const Objective& objective, int budget, int t
       bounds_(objective.bounds()),
       budget_(budget),
       threads_(threads),
+      parts_(!objective.part_names().empty()),
       progress_(std::move(progress)),
       start_(std::chrono::steady_clock::now()),
       best_value_(std::numeric_limits<double>::infinity()),
@@ -80,9 +81,10 @@ std::optional<double> EvaluationBudget::evaluate(const Eigen::VectorXd& theta) {
     return std::nullopt;
   }
   Eigen::VectorXd x = project(theta);
-  const double value = objective_.evaluate(x);
+  std::vector<double> parts;
+  const double value = parts_ ? objective_.evaluate_parts(x, &parts) : objective_.evaluate(x);
   ++used_;
-  record(x, value, /*gradient=*/false, elapsed_s());
+  record(x, value, /*gradient=*/false, elapsed_s(), std::move(parts));
   maybe_report_progress(false);
   return value;
 }
@@ -119,21 +121,24 @@ int EvaluationBudget::evaluate_batch(const std::vector<Eigen::VectorXd>& populat
   std::vector<Eigen::VectorXd> projected;
   projected.reserve(static_cast<size_t>(k));
   for (int i = 0; i < k; ++i) projected.push_back(project(population[static_cast<size_t>(i)]));
-  objective_.evaluate_batch(projected, values, threads_);
+  std::vector<std::vector<double>> parts;
+  if (parts_) objective_.evaluate_batch_parts(projected, values, &parts, threads_);
+  else objective_.evaluate_batch(projected, values, threads_);
   if (static_cast<int>(values->size()) != k)
     throw std::logic_error("Objective::evaluate_batch returned " + std::to_string(values->size()) +
                            " values for " + std::to_string(k) + " points");
   const double t = elapsed_s();
   for (int i = 0; i < k; ++i) {
     ++used_;
-    record(projected[static_cast<size_t>(i)], (*values)[static_cast<size_t>(i)], false, t);
+    record(projected[static_cast<size_t>(i)], (*values)[static_cast<size_t>(i)], false, t,
+           parts_ && i < static_cast<int>(parts.size()) ? std::move(parts[static_cast<size_t>(i)]) : std::vector<double>{});
   }
   maybe_report_progress(false);
   return k;
 }
 
 void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool gradient,
-                              double wall_time_s) {
+                              double wall_time_s, std::vector<double> parts) {
   if (std::isfinite(value) && value < best_value_) {
     best_value_ = value;
     best_theta_ = theta;
@@ -152,6 +157,7 @@ void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool g
   row.best_so_far = best_value_;
   row.gradient = gradient;
   row.theta = theta;
+  row.parts = std::move(parts);
   if (trace_output_.sink) trace_output_.sink(row);
   if (trace_output_.keep) trace_.push_back(std::move(row));
 }

@@ -118,7 +118,8 @@ class EvaluationBudget {
   void finish();
 
  private:
-  void record(const Eigen::VectorXd& theta, double value, bool gradient, double wall_time_s);
+  void record(const Eigen::VectorXd& theta, double value, bool gradient, double wall_time_s,
+              std::vector<double> parts = {});
   void maybe_report_progress(bool finished);
 
   const Objective& objective_;
@@ -126,6 +127,7 @@ class EvaluationBudget {
   const Bounds bounds_;
   const int budget_;
   const int threads_;
+  const bool parts_;  // the objective has parts (Objective::part_names())
   ProgressCallback progress_;
   std::chrono::steady_clock::time_point start_;
   double last_progress_s_ = 0.0;

@@ -63,6 +63,21 @@ class Objective {
     throw std::logic_error("this objective has no gradient");
   }
 
+  // Optional breakdown of a value into named parts (e.g. the value on each scenario of a
+  // mean over scenarios), recorded in the trace beside the value. Empty (the default): none.
+  virtual std::vector<std::string> part_names() const { return {}; }
+  // The value and, in *parts, one number per part_names() entry, from the same rollouts
+  // (no extra cost). Defaults: evaluate() / evaluate_batch() with no parts.
+  virtual double evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const {
+    parts->clear();
+    return evaluate(theta);
+  }
+  virtual void evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                                    std::vector<std::vector<double>>* parts, int threads) const {
+    evaluate_batch(population, values, threads);
+    parts->assign(population.size(), {});
+  }
+
   // Validated cost of a point (docs/indices.md); default: the single value, zero spread.
   virtual ValidatedCost validate(const Eigen::VectorXd& theta) const {
     ValidatedCost v;

@@ -9,16 +9,21 @@
 
 namespace auvtune::tuners {
 
-void write_trace_csv_header(std::ostream& out, Eigen::Index dimension) {
+void write_trace_csv_header(std::ostream& out, Eigen::Index dimension, const std::vector<std::string>& part_names) {
   out << "eval,wall_time_s,value,best_so_far";
   for (Eigen::Index i = 0; i < dimension; ++i) out << ",theta_" << i;
+  for (const std::string& name : part_names) out << ",value_" << name;
   out << '\n';
 }
 
-void write_trace_csv_row(std::ostream& out, const TraceRow& row) {
+void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns) {
   out << row.eval << ',' << format_double(row.wall_time_s) << ',' << format_double(row.value)
       << ',' << format_double(row.best_so_far);
   for (Eigen::Index i = 0; i < row.theta.size(); ++i) out << ',' << format_double(row.theta[i]);
+  for (std::size_t i = 0; i < part_columns; ++i) {
+    out << ',';
+    if (i < row.parts.size()) out << format_double(row.parts[i]);
+  }
   out << '\n';
 }
 

@@ -21,6 +21,9 @@ struct TraceRow {
   double best_so_far = 0.0;  // min over the finite values of rows 1..eval (+inf if none)
   bool gradient = false;     // evaluated by Objective::evaluate_with_gradient
   Eigen::VectorXd theta;     // the point actually evaluated (already clamped to bounds)
+  // Objective::evaluate_parts' parts, when the objective has parts (empty otherwise, and for
+  // gradient evaluations, which return the value only).
+  std::vector<double> parts;
 };
 
 // Receives each row as it is recorded (e.g. a CSV writer streaming to disk).
@@ -39,8 +42,12 @@ struct TraceOutput {
 // (std::to_chars), independent of the locale. The `gradient` flag is not written.
 void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace);
 // The same CSV in pieces, for streaming: the header for `dimension` coordinates, then rows.
-void write_trace_csv_header(std::ostream& out, Eigen::Index dimension);
-void write_trace_csv_row(std::ostream& out, const TraceRow& row);
+// With `part_names` (Objective::part_names()), the header gets one more column per part,
+// `value_<name>`, after the theta columns, and each row its parts there (empty cells for a
+// row without parts); without, the format is exactly the one above.
+void write_trace_csv_header(std::ostream& out, Eigen::Index dimension,
+                            const std::vector<std::string>& part_names = {});
+void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns = 0);
 // Same, to a file; throws std::runtime_error if the file cannot be written.
 void write_trace_csv(const std::string& path, const std::vector<TraceRow>& trace);
 

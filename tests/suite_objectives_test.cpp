@@ -1,0 +1,170 @@
+// Selectable objectives, the robust suite, reference values and `compare --suite`
+// (objectives/objective_spec.hpp, problems/problem.hpp, problems/reference_value.hpp,
+// reports/suite_report.hpp). Short horizons and tiny budgets.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+#include "closed_loop/batch_rollout.hpp"
+#include "experiments/parameters_io.hpp"
+#include "experiments/run_store.hpp"
+#include "experiments/trace_recorder.hpp"
+#include "experiments/tuning_run.hpp"
+#include "objectives/auv_objective.hpp"
+#include "problems/problem.hpp"
+#include "problems/reference_value.hpp"
+#include "support/csv.hpp"
+
+namespace auvtune {
+namespace {
+
+using testing::CliRun;
+using testing::run;
+
+Eigen::VectorXd centre(const Problem& p) { return 0.5 * (p.parameters.lower + p.parameters.upper); }
+
+AuvObjective objective_of(const Problem& p) { return AuvObjective(p.family, p.scenario, {}, p.objective); }
+
+std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("auvtune_suite_test_" + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SuiteObjectives, PaperAndRealisticKeepTheItaeSumBitForBit) {
+  for (const std::string id : {"paper/smc", "realistic/pid"}) {
+    const Problem p = make_problem(id, 2, {"horizon=2"});
+    EXPECT_TRUE(p.objective.is_default()) << id;
+    EXPECT_EQ(objective_of(p).evaluate(centre(p)), simulate(p.family, p.scenario, centre(p)).objective) << id;
+    TuningRequest r;
+    r.family = p.family;
+    r.scenario = p.scenario;
+    r.objective = p.objective;
+    EXPECT_FALSE(run_key(r).contains("objective")) << "a default objective leaves the run key as it was";
+  }
+}
+
+TEST(SuiteObjectives, RobustIsTheMeanOverItsFourRealisticInstancesWithPartsAndBatchesAgree) {
+  const Problem p = make_problem("robust/smc", 2, {"horizon=1"});
+  ASSERT_EQ(p.set_instances, (std::vector<int>{6, 7, 8, 9}));
+  EXPECT_EQ(rollouts_per_evaluation(p), 4);
+  const AuvObjective o = objective_of(p);
+  EXPECT_EQ(o.part_names(), (std::vector<std::string>{"instance_6", "instance_7", "instance_8", "instance_9"}));
+  const Eigen::VectorXd theta = centre(p);
+  double sum = 0;
+  std::vector<double> expected;
+  for (int k : p.set_instances) {
+    const Problem r = make_problem("realistic/smc", k, {"horizon=1"});
+    expected.push_back(simulate(r.family, r.scenario, theta).objective);
+    sum += expected.back();
+  }
+  std::vector<double> parts;
+  const double value = o.evaluate_parts(theta, &parts);
+  EXPECT_EQ(parts, expected);
+  EXPECT_EQ(value, sum / 4);
+  EXPECT_EQ(o.evaluate(theta), value);
+  std::vector<Eigen::VectorXd> pop = {theta, p.parameters.lower + 0.3 * (p.parameters.upper - p.parameters.lower)};
+  std::vector<double> values;
+  std::vector<std::vector<double>> batch_parts;
+  o.evaluate_batch_parts(pop, &values, &batch_parts, 2);
+  EXPECT_EQ(values[0], value);
+  EXPECT_EQ(batch_parts[0], expected);
+  EXPECT_EQ(values[1], o.evaluate(pop[1]));
+  EXPECT_THROW(make_problem("robust/smc", 4), std::invalid_argument);  // 3 instances
+}
+
+TEST(SuiteObjectives, EffortObjectiveAddsTheWeightedNormalisedEffortAndItsReferenceIsThePaperSmc) {
+  const Suite s = load_suite("realistic_effort");
+  EXPECT_EQ(s.objective.kind, "itae_effort");
+  // The stated reference: the effort of the paper's hand-tuned SMC on realistic instance 1.
+  const Problem base = make_problem("realistic/smc", 1);
+  const Indices<double> smc = simulate(base.family, base.scenario, named_parameters(base.family, "paper-smc"));
+  EXPECT_NEAR(s.objective.effort_reference_n2s, smc.control_effort, 1e-6 * smc.control_effort);
+  const Problem p = make_problem("realistic_effort/pid", 3, {"horizon=1"});
+  const Indices<double> r = simulate(p.family, p.scenario, centre(p));
+  const double expected = r.objective + s.objective.effort_weight / s.objective.effort_reference_n2s * r.control_effort;
+  EXPECT_DOUBLE_EQ(objective_of(p).evaluate(centre(p)), expected);
+  // The Jet path differentiates the same objective: its value equals the scalar one.
+  Eigen::VectorXd g;
+  EXPECT_NEAR(objective_of(p).evaluate_with_gradient(centre(p), &g), expected, 1e-9 * expected);
+  EXPECT_EQ(g.size(), p.dimension());
+}
+
+TEST(SuiteObjectives, BadObjectivesAreRefusedNamingTheValue) {
+  ObjectiveSpec o;
+  o.kind = "mse";
+  EXPECT_THROW(validate_objective_spec(o), std::invalid_argument);
+  o.kind = "itae_effort";
+  o.effort_weight = -1;
+  try {
+    validate_objective_spec(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SuiteObjectives, TuneTraceCarriesOneValueColumnPerInstanceAndCountsRollouts) {
+  const std::filesystem::path dir = scratch("trace");
+  const CliRun r = run("tune --problem robust/pid --instance 1 --tuner random_search --budget 6 --seed 3 --set horizon=0.5 "
+                       "--quiet --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CsvTable t = CsvTable::read(dir / "trace.csv");
+  ASSERT_EQ(t.size(), 6u);
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    double sum = 0;
+    for (int k = 2; k <= 5; ++k) sum += t.number(row, "value_instance_" + std::to_string(k));
+    EXPECT_DOUBLE_EQ(t.number(row, "value"), sum / 4);
+  }
+  const std::string summary = read(dir / "summary.json");
+  EXPECT_NE(summary.find("\"rollouts_used\": 24"), std::string::npos) << summary;
+  // simulate --json reports the problem's objective and each instance's value.
+  const CliRun s = run("simulate --problem robust/pid --params centre --set horizon=0.5 --json");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_NE(s.output.find("\"instance_5\""), std::string::npos) << s.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SuiteObjectives, ReferenceValuesAreFoundForTheRealisticSuite) {
+  const std::optional<ReferenceValue> v = find_reference_value("realistic/smc", 1);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_GT(v->f_ref, 0.0);
+  EXPECT_FALSE(find_reference_value("paper/smc", 15).has_value());
+}
+
+// `compare --suite` at a quick size writes the aggregated ECDF and the per-problem tables,
+// with targets from the committed f_ref: a third tuner does not move them.
+TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromReference) {
+  const std::filesystem::path dir = scratch("compare");
+  const std::string base = "compare --suite realistic --seeds 2 --budget 12 --horizon 0.5 --threads 2 --quiet --no-plots ";
+  CliRun r = run(base + "--tuners random_search,pso --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(std::filesystem::exists(dir / "tables" / "suite_ecdf.csv"));
+  const std::string md = read(dir / "compare.md");
+  for (const std::string id : {"realistic/smc", "realistic/sta", "realistic/fsmc", "realistic/pid"})
+    EXPECT_NE(md.find("### " + id + ", instance 1"), std::string::npos) << id;
+  const std::filesystem::path targets = dir / "problems" / "realistic_smc" / "instance-1" / "tables" / "targets_smc.csv";
+  const std::string before = read(targets);
+  ASSERT_FALSE(before.empty());
+  EXPECT_NE(before.find("ref_x1.1"), std::string::npos) << before;
+  const std::string ioh = read(dir / "problems" / "realistic_smc" / "instance-1" / "ioh" / "pso" / "IOHprofiler_f1_SMC.info");
+  EXPECT_NE(ioh.find("funcName = 'realistic/smc'"), std::string::npos) << ioh;
+  r = run(base + "--tuners random_search,pso,nlopt:GN_DIRECT_L --resume --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read(targets), before) << "targets come from f_ref, not from the runs";
+  EXPECT_NE(read(dir / "tables" / "suite_ecdf.csv").find("nlopt:GN_DIRECT_L"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace auvtune
