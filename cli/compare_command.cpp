@@ -61,6 +61,7 @@ struct CompareOptions {
   std::vector<std::string> include;  // run directories of tuners that are not auvtune's
   std::string suite, problem;         // --suite S / --problem ID: the tournament over suite problems
   std::string instance;               // --instance K (default 1)
+  std::string reference;              // --reference FILE instead of suites/<suite>_reference.csv
   ScenarioOptions scenario;
 };
 
@@ -164,7 +165,9 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     c.problem = p.id;
     c.instance = p.instance;
     c.objective = p.objective;
-    if (const std::optional<ReferenceValue> ref = find_reference_value(p.id, p.instance)) {
+    std::string overrides;  // the key of the reference row: f_ref of this very problem
+    for (const std::string& a : base.overrides) overrides += (overrides.empty() ? "" : ";") + a;
+    if (const std::optional<ReferenceValue> ref = find_reference_value(p.id, p.instance, overrides, o.reference)) {
       c.f_ref = ref->f_ref;
       c.f_ref_source = ref->source;
     }
@@ -386,6 +389,8 @@ void add_compare_command(CLI::App& app) {
                   "reference values; replaces --controllers/--scenario");
   cmd->add_option("--problem", opt->problem, "the tournament on one suite problem <suite>/<controller>");
   cmd->add_option("--instance", opt->instance, "instance of the --suite/--problem problems (default 1)");
+  cmd->add_option("--reference", opt->reference,
+                  "reference values f_ref (CSV as suites/<suite>_reference.csv) instead of the suite's committed ones");
   cmd->add_option("--worker-run", opt->worker_run)->group("");  // internal: one run in a worker process
   cmd->add_option("--fail-run", opt->fail_run)->group("");      // test hook: this run throws
   cmd->add_option("--crash-run", opt->crash_run)->group("");    // test hook: this run aborts

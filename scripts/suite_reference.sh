@@ -2,7 +2,8 @@
 # Reference values f_ref of a suite's problems (docs/problems.md): for every family of the
 # suite, the best of the paper's PSO and NLopt's CRS2 (seed 1 each) at BUDGET evaluations
 # (default 5000) on instance INSTANCE (default 1). Writes a CSV in the committed format
-# (problem,instance,f_ref,tuner,budget,seed,date,status) to OUT — by default a new
+# (problem,instance,overrides,f_ref,tuner,budget,seed,date,status; overrides empty: the
+# problem as the suite defines it) to OUT — by default a new
 # runs/suite-reference-<suite>-<UTC time>.csv, never suites/<suite>_reference.csv: that file
 # is rewritten only by `scripts/refresh_reference.sh suite_<suite>`.
 #
@@ -25,7 +26,7 @@ stamp="$(date -u +%Y%m%dT%H%M%SZ)"
 [ -n "$out" ] || { mkdir -p runs; out="runs/suite-reference-$suite-$stamp.csv"; }
 families="$(build/auvtune problems --suite "$suite" --json | python3 -c 'import json,sys; print(" ".join(p["id"] for p in json.load(sys.stdin)))')"
 tmp="$(mktemp)"
-echo "problem,instance,f_ref,tuner,budget,seed,date,status" > "$tmp"
+echo "problem,instance,overrides,f_ref,tuner,budget,seed,date,status" > "$tmp"
 for id in $families; do
   best="" best_tuner=""
   for tuner in pso nlopt:GN_CRS2_LM; do
@@ -34,7 +35,7 @@ for id in $families; do
     echo "$id instance $instance: $tuner $cost" >&2
     if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $cost < $best else 1)"; then best="$cost" best_tuner="$tuner"; fi
   done
-  echo "$id,$instance,$best,$best_tuner (best of pso and nlopt:GN_CRS2_LM),$budget,1,$(date -u +%Y-%m-%d),$status" >> "$tmp"
+  echo "$id,$instance,,$best,$best_tuner (best of pso and nlopt:GN_CRS2_LM),$budget,1,$(date -u +%Y-%m-%d),$status" >> "$tmp"
 done
 mv "$tmp" "$out"
 echo "wrote $out"

@@ -146,7 +146,17 @@ TEST(SuiteObjectives, ReferenceValuesAreFoundForTheRealisticSuite) {
 // with targets from the committed f_ref: a third tuner does not move them.
 TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromReference) {
   const std::filesystem::path dir = scratch("compare");
-  const std::string base = "compare --suite realistic --seeds 2 --budget 12 --horizon 0.5 --threads 2 --quiet --no-plots ";
+  // Reference values for this short horizon (the committed ones are for the problems as
+  // defined, and a row applies only to the overrides it names).
+  const std::filesystem::path ref = scratch("reference.csv");
+  {
+    std::ofstream out(ref);
+    out << "problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n";
+    for (const std::string f : {"smc", "sta", "fsmc", "pid"})
+      out << "realistic/" << f << ",1,simulation.horizon=0.5,0.05,test,1,1,2000-01-01,provisional\n";
+  }
+  const std::string base = "compare --suite realistic --seeds 2 --budget 12 --horizon 0.5 --threads 2 --quiet --no-plots "
+                           "--reference " + ref.string() + " ";
   CliRun r = run(base + "--tuners random_search,pso --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(std::filesystem::exists(dir / "tables" / "suite_ecdf.csv"));
@@ -156,14 +166,22 @@ TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromR
   const std::filesystem::path targets = dir / "problems" / "realistic_smc" / "instance-1" / "tables" / "targets_smc.csv";
   const std::string before = read(targets);
   ASSERT_FALSE(before.empty());
-  EXPECT_NE(before.find("ref_x1.1"), std::string::npos) << before;
+  EXPECT_NE(before.find("ref_x1.1,1.1 x the reference value f_ref,0.055"), std::string::npos) << before;
   const std::string ioh = read(dir / "problems" / "realistic_smc" / "instance-1" / "ioh" / "pso" / "IOHprofiler_f1_SMC.info");
   EXPECT_NE(ioh.find("funcName = 'realistic/smc'"), std::string::npos) << ioh;
   r = run(base + "--tuners random_search,pso,nlopt:GN_DIRECT_L --resume --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read(targets), before) << "targets come from f_ref, not from the runs";
   EXPECT_NE(read(dir / "tables" / "suite_ecdf.csv").find("nlopt:GN_DIRECT_L"), std::string::npos);
+  // Without a matching row (the committed file is for the full horizon) the report flags it.
+  const std::filesystem::path flagged = scratch("flagged");
+  r = run("compare --problem realistic/pid --seeds 1 --budget 5 --horizon 0.5 --tuners random_search --threads 1 "
+          "--quiet --no-plots --out " + flagged.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read(flagged / "compare.md").find("best found (no f_ref)"), std::string::npos);
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(flagged);
+  std::filesystem::remove(ref);
 }
 
 }  // namespace
