@@ -27,7 +27,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 base=HEAD new="" patch="" bench=rollout_benchmark
-filter='BM_RolloutDouble/(smc|fsmc)$|BM_Population/(smc|fsmc)/threads:1$'
+filter='BM_RolloutDouble/(smc|fsmc)$|BM_Population/(smc|fsmc)/threads:1/real_time$'
 reps=11 threshold=0.03 alpha=0.01 out=""
 usage() { sed -n '2,22p' "$0" >&2; exit 2; }
 while [ $# -gt 0 ]; do
