@@ -4,8 +4,9 @@
 //   BM_RolloutDouble/<ctrl>        one nominal 40 s rollout, double (what simulate() runs)
 //   BM_RolloutJet/<ctrl>           the same in ceres::Jet: Jet<double,6> SMC, 9 STA, 18 FSMC
 //                                  (value + full gradient: the cost of a gradient)
-//   BM_RolloutNaive/<ctrl>         bench/naive_rollout.hpp: the "straightforward scalar"
-//                                  baseline (dynamic Eigen, libm, virtual controller)
+//   BM_RolloutStraightforward/<ctrl> bench/straightforward_rollout.hpp: the baseline, the
+//                                  same rollout written plainly (std::array, libm sin/cos,
+//                                  only ITAE); its objective agrees with simulate()'s to 1e-9
 //   BM_BatchChunk/<ctrl>/lanes:N   one chunk of N lockstep rollouts, 40 s (lane-width study)
 //   BM_Population/<ctrl>/threads:T 64 rollouts of a 10 s horizon per iteration through
 //                                  AuvObjective::evaluate_batch (lanes + OpenMP), real time
@@ -19,13 +20,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
 #include <random>
 #include <vector>
 
 #include "objectives/jet_scalar.hpp"
 #include "bench/bench_parameters.hpp"
-#include "bench/naive_rollout.hpp"
+#include "bench/straightforward_rollout.hpp"
 #include "closed_loop/controller_family.hpp"
 #include "closed_loop/registered_laws.hpp"
 #include "objectives/auv_objective.hpp"
@@ -81,26 +81,27 @@ BENCHMARK_TEMPLATE(BM_RolloutJet, SuperTwisting, 9)->Name("BM_RolloutJet/sta")->
 BENCHMARK_TEMPLATE(BM_RolloutJet, Fsmc, 18)->Name("BM_RolloutJet/fsmc")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RolloutJet, Pid, 9)->Name("BM_RolloutJet/pid")->Unit(benchmark::kMillisecond);
 
-void BM_RolloutNaive(benchmark::State& state, ControllerFamily family) {
-  const Scenario s;
+template <typename Law>
+void BM_RolloutStraightforward(benchmark::State& state, ControllerFamily family) {
+  const Scenario s;  // nominal, 40 s: the scenario the baseline hard-codes
   const Eigen::VectorXd theta = theta_of(family);
-  std::unique_ptr<naive::Controller> controller;
-  if (family == parse_family("smc")) controller = std::make_unique<naive::Smc>(theta.data());
-  else controller = std::make_unique<naive::Sta>(theta.data());
+  const Law law(theta.data());
   double objective = 0;
   for (auto _ : state) {
-    const naive::Result r = naive::rollout(*controller, s.horizon_s, s.step_s);
+    const straightforward::Result r = straightforward::rollout(law, s.horizon_s, s.step_s);
     benchmark::DoNotOptimize(r);
     objective = r.objective;
   }
   set_rates(state, static_cast<double>(state.iterations()), s.steps());
-  // Same equations, other rounding (libm, operation order): agrees to far below 1 %.
+  // Same equations in the same order, libm's sin/cos (tests/straightforward_rollout_test.cpp).
   const double reference = simulate(family, s, theta).objective;
   state.counters["objective"] = objective;
   state.counters["rel_diff_vs_simulate"] = std::abs(objective - reference) / reference;
 }
-BENCHMARK_CAPTURE(BM_RolloutNaive, smc, parse_family("smc"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RolloutNaive, sta, parse_family("sta"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RolloutStraightforward<straightforward::Smc>, smc, parse_family("smc"))
+    ->Name("BM_RolloutStraightforward/smc")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RolloutStraightforward<straightforward::Sta>, sta, parse_family("sta"))
+    ->Name("BM_RolloutStraightforward/sta")->Unit(benchmark::kMillisecond);
 
 std::vector<Eigen::VectorXd> population(ControllerFamily family, const Scenario& s, int size) {
   const ParameterSpec spec = parameter_spec(family, s);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 #include "controllers/controller.hpp"
@@ -244,7 +245,7 @@ inline Vec3<double> to_double(const Vec3<S>& v) {
 // Runs the closed loop of Controller with parameters θ on the scenario.
 // If `sink` is given, it receives one row per sample every `trace_every` steps.
 template <typename S, template <typename> class Controller, bool kExtras>
-Indices<S> rollout_with(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every) {
+Indices<S> rollout_loop(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every) {
   using Loop = ClosedLoop<S, Controller, kExtras>;
   using State = typename Loop::State;
   Loop loop(scenario, theta);
@@ -271,6 +272,25 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, const SampleSi
     }
   }
   return acc.finish(nonfinite, nonfinite ? n : steps);
+}
+
+// The double rollout (simulate() and every scalar objective evaluation) with the whole step
+// inlined into one function, as rollout_lanes_with does for the lanes: the state stays in
+// registers instead of passing through memory between the non-inlined law, model and
+// sin/cos (BM_RolloutDouble). Same operations in the same order, so the same bits.
+template <template <typename> class Controller, bool kExtras>
+__attribute__((flatten)) Indices<double> rollout_double_flat(const Scenario& scenario, const double* theta,
+                                                             const SampleSink* sink, int trace_every) {
+  return rollout_loop<double, Controller, kExtras>(scenario, theta, sink, trace_every);
+}
+
+template <typename S, template <typename> class Controller, bool kExtras>
+Indices<S> rollout_with(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every) {
+  if constexpr (std::is_same_v<S, double>) {
+    return rollout_double_flat<Controller, kExtras>(scenario, theta, sink, trace_every);
+  } else {  // Jets: flattening the gradient rollout would only grow the code
+    return rollout_loop<S, Controller, kExtras>(scenario, theta, sink, trace_every);
+  }
 }
 
 template <typename S, template <typename> class Controller>

@@ -34,27 +34,19 @@ inline S round_nearest_small(const S& y) {
   return (y + S(kMagic)) - S(kMagic);
 }
 
-// sin and cos of x for double-like S. Cody–Waite reduction by π/2 (fdlibm's three-part
-// constant), then fdlibm's minimax polynomials on [−π/4, π/4]. Accurate to about 1 ulp
-// for |x| < 1e5 rad, finite (but meaningless) beyond; non-finite in, non-finite out.
+// fdlibm's minimax polynomials (__kernel_sin / __kernel_cos) on the reduced argument
+// r ∈ [−π/4, π/4].
 template <typename S>
-inline void sin_cos_kernel(const S& x, S* sin_x, S* cos_x) {
-  const double kTwoOverPi = 6.36619772367581382433e-01;
-  const double kPio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
-  const double kPio2_2 = 6.07710050630396597660e-11;   // next 33 bits
-  const double kPio2_2t = 2.02226624879595063154e-21;  // π/2 − (kPio2_1 + kPio2_2)
-  const S k = round_nearest_small(x * S(kTwoOverPi));
-  const S r = ((x - k * S(kPio2_1)) - k * S(kPio2_2)) - k * S(kPio2_2t);
+inline void sin_cos_polynomials(const S& r, S* sin_r, S* cos_r) {
   const S z = r * r;
-  // fdlibm __kernel_sin / __kernel_cos coefficients.
-  const S sin_r =
+  *sin_r =
       r + r * z *
               (S(-1.66666666666666324348e-01) +
                z * (S(8.33333333332248946124e-03) +
                     z * (S(-1.98412698298579493134e-04) +
                          z * (S(2.75573137070700676789e-06) +
                               z * (S(-2.50507602534068634195e-08) + z * S(1.58969099521155010221e-10))))));
-  const S cos_r =
+  *cos_r =
       S(1.0) - S(0.5) * z +
       z * z *
           (S(4.16666666666666019037e-02) +
@@ -62,6 +54,28 @@ inline void sin_cos_kernel(const S& x, S* sin_x, S* cos_x) {
                 z * (S(2.48015872894767294178e-05) +
                      z * (S(-2.75573143513906633035e-07) +
                           z * (S(2.08757232129817482790e-09) + z * S(-1.13596475577881948265e-11))))));
+}
+
+// Below this |x| the reduction by π/2 is the identity: k = round(x·2/π) = 0, so r = x, the
+// quadrant is 0 and the result is the polynomials of x, bit for bit ((1 − 0)·p + 0·q = p for
+// finite p, q). The scalar double path branches on it to skip the reduction's dependent
+// chain (ψ stays near 0.3 rad in the nominal scenario, so every ψ evaluation of the rollout
+// takes it); the lanes compute the full reduction, with the same bits.
+inline constexpr double kSinCosNoReductionBound = 0.78;  // < π/4 and x·2/π < 0.5
+
+// sin and cos of x for double-like S. Cody–Waite reduction by π/2 (fdlibm's three-part
+// constant), then fdlibm's minimax polynomials on [−π/4, π/4]. Accurate to about 1 ulp
+// for |x| < 1e5 rad, finite (but meaningless) beyond; non-finite in, non-finite out.
+template <typename S>
+inline void sin_cos_reduced(const S& x, S* sin_x, S* cos_x) {
+  const double kTwoOverPi = 6.36619772367581382433e-01;
+  const double kPio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
+  const double kPio2_2 = 6.07710050630396597660e-11;   // next 33 bits
+  const double kPio2_2t = 2.02226624879595063154e-21;  // π/2 − (kPio2_1 + kPio2_2)
+  const S k = round_nearest_small(x * S(kTwoOverPi));
+  const S r = ((x - k * S(kPio2_1)) - k * S(kPio2_2)) - k * S(kPio2_2t);
+  S sin_r, cos_r;
+  sin_cos_polynomials(r, &sin_r, &cos_r);
   // Quadrant q = k mod 4 = 2b + a with a, b ∈ {0, 1}, found by arithmetic only.
   const S m = round_nearest_small(k * S(0.25) - S(0.375));  // floor(k / 4)
   const S q = k - S(4.0) * m;
@@ -70,6 +84,19 @@ inline void sin_cos_kernel(const S& x, S* sin_x, S* cos_x) {
   const S sign_b = S(1.0) - S(2.0) * b;
   *sin_x = sign_b * ((S(1.0) - a) * sin_r + a * cos_r);
   *cos_x = sign_b * ((S(1.0) - a) * cos_r - a * sin_r);
+}
+
+// The same bits as sin_cos_reduced; for S = double without the reduction where it is the
+// identity (kSinCosNoReductionBound).
+template <typename S>
+inline void sin_cos_kernel(const S& x, S* sin_x, S* cos_x) {
+  if constexpr (std::is_same_v<S, double>) {
+    if (std::abs(x) < kSinCosNoReductionBound) {
+      sin_cos_polynomials(x, sin_x, cos_x);
+      return;
+    }
+  }
+  sin_cos_reduced(x, sin_x, cos_x);
 }
 
 // sin and cos for every scalar type of the project (Jets: value by the kernel,

@@ -1,7 +1,10 @@
 // Plant: RK4 order, passivity of the unforced vehicle, sin/cos kernel, double vs Jet.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "objectives/jet_scalar.hpp"
 #include "plant/auv_model.hpp"
@@ -46,6 +49,22 @@ TEST(SinCosKernel, MatchesLibmToAFewUlp) {
     sin_cos_kernel(x, &s, &c);
     EXPECT_NEAR(s, std::sin(x), 4e-16 * std::max(1.0, std::abs(x))) << x;
     EXPECT_NEAR(c, std::cos(x), 4e-16 * std::max(1.0, std::abs(x))) << x;
+  }
+}
+
+TEST(SinCosKernel, ShortcutWithoutReductionHasTheBitsOfTheReducedPath) {
+  // The double kernel skips the reduction by π/2 for |x| < kSinCosNoReductionBound; the
+  // lanes always reduce. Both must give the same bits (the scalar and the batched rollout
+  // are compared with EXPECT_EQ), near the bound, near 0 and at ±0 included.
+  std::vector<double> xs = {0.0, -0.0, 1e-300, -1e-300, 5e-324, kSinCosNoReductionBound,
+                            std::nextafter(kSinCosNoReductionBound, 0.0), -std::nextafter(kSinCosNoReductionBound, 0.0)};
+  for (int i = -200000; i <= 200000; ++i) xs.push_back(i * (kSinCosNoReductionBound / 200000.0));
+  for (const double x : xs) {
+    double s_fast, c_fast, s_full, c_full;
+    sin_cos_kernel(x, &s_fast, &c_fast);
+    sin_cos_reduced(x, &s_full, &c_full);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(s_fast), std::bit_cast<std::uint64_t>(s_full)) << x;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(c_fast), std::bit_cast<std::uint64_t>(c_full)) << x;
   }
 }
 
