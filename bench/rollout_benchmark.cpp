@@ -98,10 +98,14 @@ void BM_RolloutStraightforward(benchmark::State& state, ControllerFamily family)
   state.counters["objective"] = objective;
   state.counters["rel_diff_vs_simulate"] = std::abs(objective - reference) / reference;
 }
-BENCHMARK_CAPTURE(BM_RolloutStraightforward<straightforward::Smc>, smc, parse_family("smc"))
-    ->Name("BM_RolloutStraightforward/smc")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RolloutStraightforward<straightforward::Sta>, sta, parse_family("sta"))
-    ->Name("BM_RolloutStraightforward/sta")->Unit(benchmark::kMillisecond);
+void BM_RolloutStraightforwardSmc(benchmark::State& state) {
+  BM_RolloutStraightforward<straightforward::Smc>(state, parse_family("smc"));
+}
+void BM_RolloutStraightforwardSta(benchmark::State& state) {
+  BM_RolloutStraightforward<straightforward::Sta>(state, parse_family("sta"));
+}
+BENCHMARK(BM_RolloutStraightforwardSmc)->Name("BM_RolloutStraightforward/smc")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutStraightforwardSta)->Name("BM_RolloutStraightforward/sta")->Unit(benchmark::kMillisecond);
 
 std::vector<Eigen::VectorXd> population(ControllerFamily family, const Scenario& s, int size) {
   const ParameterSpec spec = parameter_spec(family, s);

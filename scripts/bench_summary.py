@@ -7,7 +7,9 @@ Reads RESULTS_DIR/{rollout,controller_step,fuzzy_inference}_benchmark.json (stan
 library only), takes the median over the repetitions of every benchmark and writes a
 Markdown table of the measured figures and of the goals:
 
-  batched per core vs naive  BM_Population/smc/threads:1 steps/s  / BM_RolloutNaive/smc steps/s
+  scalar vs straightforward  BM_RolloutDouble/smc time / BM_RolloutStraightforward/smc time
+  batched per core vs straightforward
+                             BM_Population/smc/threads:1 steps/s / BM_RolloutStraightforward/smc steps/s
   2 threads vs 1 thread      BM_Population/smc/threads:2 rollouts/s / threads:1 (real time)
   FSMC vs SMC rollout        BM_RolloutDouble/fsmc time / BM_RolloutDouble/smc time
   exact centroid vs fuzzylite BM_Fuzzylite/resolution:100 time / BM_ScheduleExact time
@@ -85,11 +87,14 @@ def main(argv):
     if pop1 in rollout and "items_per_second" in rollout[pop1]:
         # items_per_second is per real second; rescale to CPU seconds of the single thread.
         batched_steps_cpu = rollout[pop1]["items_per_second"] * rollout[pop1]["real_s"] / rollout[pop1]["cpu_s"]
-    naive_steps = get(rollout, "BM_RolloutNaive/smc", "items_per_second")
+    straightforward_steps = get(rollout, "BM_RolloutStraightforward/smc", "items_per_second")
     scalar_steps = get(rollout, "BM_RolloutDouble/smc", "items_per_second")
     goals = [
-        ("batched (1 thread) vs naive scalar, SMC steps/s per core",
-         ratio(batched_steps_cpu, naive_steps), ">= 10", lambda r: r >= 10),
+        ("project's scalar vs straightforward scalar 40 s SMC rollout time (double)",
+         ratio(get(rollout, "BM_RolloutDouble/smc", "cpu_s"), get(rollout, "BM_RolloutStraightforward/smc", "cpu_s")),
+         "<= 1", lambda r: r <= 1),
+        ("batched (1 thread) vs straightforward scalar, SMC steps/s per core",
+         ratio(batched_steps_cpu, straightforward_steps), ">= 8", lambda r: r >= 8),
         ("2 threads vs 1 thread, batched SMC population rollouts/s",
          ratio(get(rollout, pop2, "rollouts_per_s"), get(rollout, pop1, "rollouts_per_s")), ">= 1.9",
          lambda r: r >= 1.9),
@@ -121,7 +126,8 @@ def main(argv):
     lines.append("| --- | ---: |")
     lines.append(f"| batched (1 thread) vs the project's scalar rollout, SMC steps/s per core | "
                  f"{fmt(ratio(batched_steps_cpu, scalar_steps))} |")
-    lines.append(f"| project's scalar rollout vs naive scalar, SMC steps/s | {fmt(ratio(scalar_steps, naive_steps))} |")
+    lines.append(f"| project's scalar rollout vs straightforward scalar, SMC steps/s | "
+                 f"{fmt(ratio(scalar_steps, straightforward_steps))} |")
     lines.append(f"| batched vs scalar OpenMP loop, SMC population, 1 thread (real time) | "
                  f"{fmt(ratio(get(rollout, pop1, 'rollouts_per_s'), get(rollout, loop1, 'rollouts_per_s')))} |")
     lines.append(f"| batched vs scalar OpenMP loop, SMC population, 2 threads (real time) | "
