@@ -63,12 +63,7 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // sin/cos, RK4) into this function so the lane values stay in registers: about 2x faster
 // than leaving the inlining to GCC's size heuristics (BM_BatchChunk). The sanitizer build
 // (AUVTUNE_SANITIZE) turns it off: flattened and instrumented, this function takes GCC
-// longer to compile than the rest of the project together.
-#ifdef AUVTUNE_NO_FLATTEN
-#define AUVTUNE_FLATTEN
-#else
-#define AUVTUNE_FLATTEN __attribute__((flatten))
-#endif
+// longer to compile than the rest of the project together (AUVTUNE_FLATTEN, rollout.hpp).
 template <int N, template <typename> class Controller, bool kExtras>
 AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
                                                  Indices<double>* out) {

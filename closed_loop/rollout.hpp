@@ -12,6 +12,14 @@
 #include "closed_loop/indices.hpp"
 #include "plant/rk4.hpp"
 
+// `flatten` for the rollout loops (here and closed_loop/batch_rollout.hpp); off in the
+// sanitizer build (AUVTUNE_NO_FLATTEN), where it makes GCC take too long.
+#ifdef AUVTUNE_NO_FLATTEN
+#define AUVTUNE_FLATTEN
+#else
+#define AUVTUNE_FLATTEN __attribute__((flatten))
+#endif
+
 namespace auvtune {
 
 // One row of an optional trace, at t_n (doubles: traces are for people and plots).
@@ -279,7 +287,7 @@ Indices<S> rollout_loop(const Scenario& scenario, const S* theta, const SampleSi
 // registers instead of passing through memory between the non-inlined law, model and
 // sin/cos (BM_RolloutDouble). Same operations in the same order, so the same bits.
 template <template <typename> class Controller, bool kExtras>
-__attribute__((flatten)) Indices<double> rollout_double_flat(const Scenario& scenario, const double* theta,
+AUVTUNE_FLATTEN Indices<double> rollout_double_flat(const Scenario& scenario, const double* theta,
                                                              const SampleSink* sink, int trace_every) {
   return rollout_loop<double, Controller, kExtras>(scenario, theta, sink, trace_every);
 }
