@@ -11,6 +11,7 @@
 #include "paper/paper_data.hpp"
 #include "experiments/parameters_io.hpp"
 #include "objectives/auv_objective.hpp"
+#include "experiments/tuning_run.hpp"
 #include "closed_loop/scenario_file.hpp"
 
 namespace auvtune {
@@ -53,8 +54,12 @@ void print_table(std::FILE* out, const std::string& controller, const ParsedPara
     for (int c = 0; c < 3; ++c) sum += paper_table4(column, "ITAE", c).value_or(0.0);
     std::fprintf(out, "   paper %.4f", sum);
   }
-  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N%s\n", r.control_effort, r.chattering,
-              r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
+  std::fprintf(out, "\ncontrol effort %.6g N^2 s, chattering %.6g N (over every evaluation of the law: RK4 stages)\n",
+               r.control_effort_stages, r.chattering_stages);
+  std::fprintf(out, "control effort %.6g N^2 s, chattering %.6g N (at the samples t_n only)\n",
+               r.control_effort_samples, r.chattering_samples);
+  std::fprintf(out, "peak |tau| surge %.6g N, sway %.6g N, yaw %.6g N m%s\n", r.peak_abs_tau[0], r.peak_abs_tau[1],
+               r.peak_abs_tau[2], r.nonfinite ? "   STATE WENT NON-FINITE (objective is the penalty)" : "");
 }
 
 }  // namespace
@@ -116,6 +121,17 @@ void add_simulate_command(CLI::App& app) {
       }
       j["params"] = std::vector<double>(p.theta.data(), p.theta.data() + p.theta.size());
       j.update(indices_to_json(r));
+      if (!target.objective.is_default()) {
+        // The problem's own objective (the indices above are of its first scenario): its
+        // value, and with a scenario set each scenario's value (K rollouts).
+        const AuvObjective problem_objective(family, scenario, AuvObjectiveOptions{}, target.objective);
+        std::vector<double> parts;
+        j["problem_objective"] = objective_json(target.objective);
+        j["problem_objective"]["value"] = problem_objective.evaluate_parts(p.theta, &parts);
+        const std::vector<std::string> names = part_names(target.objective);
+        for (std::size_t i = 0; i < names.size(); ++i) j["problem_objective"]["values"][names[i]] = parts[i];
+        j["problem_objective"]["rollouts"] = problem_objective.rollouts_per_evaluation();
+      }
       if (opt->gradient) {
         Scenario smoothed = scenario;
         smoothed.boundary_layer = gradient_boundary_layer;

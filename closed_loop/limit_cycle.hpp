@@ -5,7 +5,7 @@
 //
 // "Per step" means per trace row: take the trace with trace_every = 1 (one row per step)
 // for the step-level figures to mean what their names say; then chattering_N equals the
-// rollout's chattering index (docs/indices.md) over the traced span.
+// rollout's chattering index at the samples t_n (docs/indices.md (I10)) over the traced span.
 #pragma once
 
 #include <array>

@@ -75,6 +75,9 @@ json scenario_to_json(const Scenario& s) {
                       {"current_speed_mps", s.disturbance.current_speed_mps},
                       {"current_direction_rad", s.disturbance.current_direction_rad},
                       {"tau_max", vec3(s.disturbance.tau_max)}};
+  // Written only when on, so the key (and the fingerprint) of every scenario without it is
+  // what it was before the option existed.
+  if (s.disturbance.shared) j["disturbance"]["shared"] = true;
   j["fuzzy"] = {{"s_range", vec3(s.fuzzy.s_range)}, {"sdot_range", vec3(s.fuzzy.sdot_range)},
                 {"lambda_universe", {s.fuzzy.lambda_lo, s.fuzzy.lambda_hi}},
                 {"k_universe", {s.fuzzy.k_lo, s.fuzzy.k_hi}},
@@ -102,6 +105,19 @@ json run_key(const TuningRequest& r) {
   j["bounds"] = bounds;
   j["gradient_boundary_layer"] = r.gradient_boundary_layer;
   j["scenario"] = scenario_to_json(r.scenario);
+  // Only a non-default objective is named, so the keys of ITAE-sum runs (the committed
+  // references) stay what they were.
+  if (!r.objective.is_default()) {
+    json o;
+    o["kind"] = r.objective.kind;
+    o["effort_weight"] = r.objective.effort_weight;
+    o["effort_reference_n2s"] = r.objective.effort_reference_n2s;
+    json set = json::array();
+    for (const Scenario& s : r.objective.scenario_set) set.push_back(scenario_to_json(s));
+    o["scenario_set"] = set;
+    o["part_labels"] = r.objective.part_labels;
+    j["objective"] = o;
+  }
   return j;
 }
 
