@@ -17,7 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-}" in
   reproduction) build/auvtune reproduce --out results/reproduction --force --threads 2 --seed 1 ;;
-  compare) build/auvtune compare --controllers smc,sta,fsmc --out results/compare --force ;;
+  compare) build/auvtune compare --controllers smc,sta,fsmc,pid --out results/compare --force ;;
   bench) bash scripts/bench.sh --out results/bench --force --no-build ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
   python) bash scripts/python_compare.sh --out results/python --force ;;
