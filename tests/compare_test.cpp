@@ -150,7 +150,7 @@ TEST_F(Compare, QuickWritesEveryOutput) {
     }
   }
   EXPECT_TRUE(fs::exists(d / "wall/sessions.csv"));
-  // Summary: the columns the issue asks for.
+  // Summary: the columns a reader of the tournament needs.
   const std::string summary = slurp(d / "tables/summary_smc.csv");
   for (const std::string col : {"found_median", "found_iqr", "found_best", "found_worst", "validated_median",
                                 "validated_spread_median", "success_pso_median", "evals_median_best_x1.1",
