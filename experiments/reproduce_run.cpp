@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -95,6 +96,12 @@ const std::vector<SchedulerVariant>& scheduler_variants() {
   return variants;
 }
 
+const std::vector<std::string>& thrust_envelope_overrides() {
+  static const std::vector<std::string> overrides = {"actuator.tau_max_surge=1000", "actuator.tau_max_sway=1000",
+                                                     "actuator.tau_max_yaw=300"};
+  return overrides;
+}
+
 const std::vector<double>& robustness_levels() {
   static const std::vector<double> levels = {10, 20, 40, 60, 80, 100};
   return levels;
@@ -116,7 +123,7 @@ const char* kBaselineColumns[3] = {"SMC", "SMC-PSO", "STA-PSO"};
 const std::vector<std::string> kReproduceOutputs = {
     "run.json", "reproduction.md", "table4.csv", "sets.csv", "improvements.csv", "horizon_20s.csv",
     "step_refinement.csv", "integral_surface.csv", "bounds_check.csv", "robustness_runs.csv",
-    "robustness_summary.csv", "fig05_pso_convergence.csv", "scheduler_study.csv", "tuning", "params", "traces", "robust_paths", "figures"};
+    "robustness_summary.csv", "fig05_pso_convergence.csv", "scheduler_study.csv", "thrust_envelope.csv", "tuning", "params", "traces", "robust_paths", "figures"};
 
 const double kStepStudy_s[4] = {1e-3, 5e-4, 1e-4, 1e-5};  // docs/paper_discrepancies.md, observed property
 
@@ -432,6 +439,113 @@ void run_scheduler_study(const ReproduceOptions& o, const Scenario& scenario, co
                                 {"early_s", kEarly_s}};
 }
 
+// The paper scenario with the thrust envelope and nothing else changed.
+Scenario with_thrust_envelope(const Scenario& scenario) {
+  Scenario s = scenario;
+  apply_scenario_overrides(&s, thrust_envelope_overrides());
+  validate_scenario(s);
+  return s;
+}
+
+std::string thrust_dir_name(ControllerFamily f) { return tuning_dir_name(f) + "-thrust"; }
+
+// The thrust-envelope study: the committed sets of the comparison (Table 3 SMC and our three
+// PSO tunings) rolled out unchanged under the envelope, and SMC, STA and FSMC re-tuned under
+// it by the same PSO (settings, budget, seed). Each row is also rolled out without the
+// envelope, so the report can say what the envelope costs. `reusable` is decided before any
+// tuning of the reproduction runs (a mismatching --resume is refused before any work).
+void run_thrust_study(const ReproduceOptions& o, const Scenario& scenario, const std::vector<SetRun>& runs,
+                      const std::vector<ControllerFamily>& families,
+                      const std::vector<std::optional<json>>& reusable, const Log& log, json* info) {
+  const Scenario enveloped = with_thrust_envelope(scenario);
+  const int n_families = static_cast<int>(families.size());
+  std::vector<json> tuned(n_families);
+  json reused = json::array(), wall = json::object(), dirs = json::array();
+  for (int i = 0; i < n_families; ++i) {
+    const std::string dir = thrust_dir_name(families[i]);
+    dirs.push_back("tuning/" + dir);
+    if (reusable[i]) {
+      tuned[i] = *reusable[i];
+      reused.push_back(dir);
+    } else {
+      log.stage("PSO tuning of " + family_label(families[i]) + " under the thrust envelope (" +
+                std::to_string(o.effective_budget()) + " evaluations)");
+      tuned[i] = tune(o, tuning_request(o, enveloped, families[i]), dir);
+    }
+    wall[family_name(families[i])] = tuned[i]["wall_time_s"];
+  }
+
+  struct Row {
+    std::string id, label, theta_kind, source;
+    ControllerFamily family{};
+    Eigen::VectorXd theta;
+    double found_cost = std::nan("");
+    Indices<double> enveloped, unlimited;
+  };
+  std::vector<Row> rows;
+  auto add_row = [&](const std::string& id, const std::string& label, const std::string& kind,
+                     const std::string& source, ControllerFamily family, const Eigen::VectorXd& theta) {
+    Row r;
+    r.id = id;
+    r.label = label;
+    r.theta_kind = kind;
+    r.source = source;
+    r.family = family;
+    r.theta = theta;
+    rows.push_back(std::move(r));
+  };
+  for (const char* id : {"paper-smc", "smc-pso", "sta-pso", "fsmc-pso"})
+    for (const SetRun& r : runs)
+      if (r.set->id == id)
+        add_row(r.set->id, r.set->label, "committed", "params/" + r.set->id + ".json", r.set->family, r.theta);
+  for (int i = 0; i < n_families; ++i) {
+    std::string upper = family_name(families[i]);
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    add_row(thrust_dir_name(families[i]), upper + "-PSO (re-tuned, envelope)", "retuned",
+            "tuning/" + thrust_dir_name(families[i]), families[i], from_json(tuned[i]["params"]));
+    rows.back().found_cost = tuned[i]["best_cost"].get<double>();
+  }
+  const int n = static_cast<int>(rows.size());
+  parallel_for(2 * n, o.threads, [&](int job) {
+    Row& r = rows[job / 2];
+    if (job % 2 == 0)
+      r.enveloped = simulate(r.family, enveloped, r.theta);
+    else
+      r.unlimited = simulate(r.family, scenario, r.theta);
+  });
+
+  // Rank by the ITAE sum under the envelope, a non-finite rollout last, ties in row order.
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto key = [&](int i) { return rows[i].enveloped.nonfinite || !std::isfinite(rows[i].enveloped.objective)
+                                     ? INFINITY : rows[i].enveloped.objective; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  std::vector<int> rank(n);
+  for (int k = 0; k < n; ++k) rank[order[k]] = k + 1;
+
+  CsvWriter w({"row", "label", "controller", "theta", "source", "ITAE_x", "ITAE_y", "ITAE_psi", "itae_sum",
+               "found_cost", "itae_sum_unlimited", "peak_tau_surge_N", "peak_tau_sway_N", "peak_tau_yaw_Nm",
+               "tau_max_surge_N", "tau_max_sway_N", "tau_max_yaw_Nm", "chattering_stages_N", "chattering_samples_N",
+               "control_effort_stages_N2s", "nonfinite", "rank"});
+  for (int i = 0; i < n; ++i) {
+    const Row& r = rows[i];
+    const Indices<double>& e = r.enveloped;
+    w.row({r.id, r.label, family_name(r.family), r.theta_kind, r.source, num(e.channel[0].itae), num(e.channel[1].itae),
+           num(e.channel[2].itae), num(e.objective), r.theta_kind == "retuned" ? num(r.found_cost) : std::string(),
+           num(r.unlimited.objective), num(e.peak_abs_tau[0]), num(e.peak_abs_tau[1]), num(e.peak_abs_tau[2]),
+           num(enveloped.disturbance.tau_max[0]), num(enveloped.disturbance.tau_max[1]),
+           num(enveloped.disturbance.tau_max[2]), num(e.chattering_stages), num(e.chattering_samples),
+           num(e.control_effort_stages), e.nonfinite ? "1" : "0", std::to_string(rank[i])});
+  }
+  w.write(o.out_dir / "thrust_envelope.csv");
+  (*info)["thrust_envelope"] = {{"overrides", thrust_envelope_overrides()},
+                                {"tau_max", {enveloped.disturbance.tau_max[0], enveloped.disturbance.tau_max[1],
+                                             enveloped.disturbance.tau_max[2]}},
+                                {"tuning_dirs", dirs},
+                                {"reused_tunings", reused},
+                                {"tuning_wall_time_s", wall}};
+}
+
 void run_study(const ReproduceOptions& o, json* run_info) {
   const Log log(o.quiet);
   Stopwatch total;
@@ -448,6 +562,10 @@ void run_study(const ReproduceOptions& o, json* run_info) {
   const std::vector<ControllerFamily> tuned = {parse_family("smc"), parse_family("sta"), parse_family("fsmc")};
   std::vector<std::optional<json>> reusable;  // decided before any tuning runs
   for (ControllerFamily f : tuned) reusable.push_back(reusable_tuning(o, tuning_request(o, scenario, f)));
+  const Scenario enveloped = with_thrust_envelope(scenario);
+  std::vector<std::optional<json>> thrust_reusable;
+  for (ControllerFamily f : tuned)
+    thrust_reusable.push_back(reusable_tuning(o, tuning_request(o, enveloped, f), thrust_dir_name(f)));
   for (std::size_t i = 0; i < tuned.size(); ++i) {
     const ControllerFamily f = tuned[i];
     Stopwatch sw;
@@ -765,6 +883,11 @@ void run_study(const ReproduceOptions& o, json* run_info) {
     Stopwatch sw;
     run_scheduler_study(o, scenario, tunings["fsmc"], log, &ri);
     stages["scheduler_study"] = sw.seconds();
+  }
+  {
+    Stopwatch sw;
+    run_thrust_study(o, scenario, runs, tuned, thrust_reusable, log, &ri);
+    stages["thrust_envelope"] = sw.seconds();
   }
   ri["format"] = 1;
   ri["command_line"] = o.command_line;

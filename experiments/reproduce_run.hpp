@@ -65,6 +65,12 @@ struct SchedulerVariant {
 };
 const std::vector<SchedulerVariant>& scheduler_variants();
 
+// The thrust-envelope study: the scenario overrides that add the realistic suite's thrust
+// envelope (suites/realistic.toml: |τ| ≤ 1000 N surge, 1000 N sway, 300 N·m yaw, by
+// saturation) and nothing else. The committed sets are re-simulated under it, and SMC, STA
+// and FSMC re-tuned by the same PSO into tuning/<family>-pso-thrust (thrust_envelope.csv).
+const std::vector<std::string>& thrust_envelope_overrides();
+
 // The robustness study's disturbance levels d1..d6 (docs/model.md), N or N·m per unit normal.
 const std::vector<double>& robustness_levels();
 

@@ -665,7 +665,7 @@ void write_chattering_claim(std::ostream& md, const Data& d) {
   if (best != "fsmc-pso") md << "; " << peaks("fsmc-pso");
   md << "; " << peaks("paper-smc") << ". "
      << (unlimited ? "The scenario sets no thrust limit (`actuator.tau_max_* = 0`), so these rankings hold only for a "
-                     "vehicle that can deliver those peaks; `--set tau_max_sway=…` etc. make the limit part of the test."
+                     "vehicle that can deliver those peaks; §10 repeats the comparison under a real thrust envelope."
                    : "The scenario limits the thrust (`actuator.tau_max_*`), so these peaks are within the limits.")
      << "\n";
 }
@@ -1304,17 +1304,200 @@ void write_scheduler_study(std::ostream& md, const fs::path& dir, const json& ru
   for (const char* f : {"scheduler_gains_zoom", "scheduler_gains"}) md << figure_md(figs, f);
 }
 
-// ---- 9. Files
+// ---- 10. Under a thrust envelope (beyond the paper)
+
+// The thrust-envelope study (experiments/reproduce_run.cpp: thrust_envelope.csv, run.json
+// "thrust_envelope"); absent in runs made before it.
+bool has_thrust_study(const fs::path& dir, const json& run) {
+  return fs::exists(dir / "thrust_envelope.csv") && run.contains("thrust_envelope");
+}
+
+std::vector<Figure> render_thrust_figures(const fs::path& dir, const json& run, bool render) {
+  std::vector<Figure> figs;
+  if (!has_thrust_study(dir, run)) return figs;
+  const std::string script =
+      "set termoption noenhanced\nset grid ytics lc rgb '#dddddd'\nset key autotitle columnhead\n"
+      "set key top left\nset style fill solid 0.85 border rgb '#444444'\nset boxwidth 0.38\nset logscale y\n"
+      "set ylabel 'ITAE sum'\nset xtics rotate by -25 font ',9'\nset offsets 0.5, 0.5, 0, 0\n"
+      "set title 'ITAE sum of each controller without and with the thrust envelope'\n"
+      "plot '../thrust_envelope.csv' using ($0-0.2):(column('itae_sum_unlimited')):xtic(1) with boxes "
+      "lc rgb '#9ecae1' title 'unlimited thrust (paper scenario)', "
+      "'' using ($0+0.2):(column('itae_sum')) with boxes lc rgb '#d62728' title 'under the thrust envelope'";
+  const fs::path png = dir / "figures" / "thrust_envelope.png";
+  if (render) render_png(png, script, 1000, 560);
+  figs.push_back({"figures/thrust_envelope.png",
+                  "ITAE sum of the committed sets and of the re-tuned ones, with unlimited thrust and under the "
+                  "thrust envelope (log scale; data: thrust_envelope.csv)"});
+  return figs;
+}
+
+struct ThrustRow {
+  std::string id, label, theta;
+  double itae[3], sum, unlimited, peak[3], limit[3], chat_stages, chat_samples;
+  bool nonfinite;
+};
+
+std::vector<ThrustRow> thrust_rows(const CsvTable& t) {
+  std::vector<ThrustRow> rows;
+  const char* peaks[3] = {"peak_tau_surge_N", "peak_tau_sway_N", "peak_tau_yaw_Nm"};
+  const char* limits[3] = {"tau_max_surge_N", "tau_max_sway_N", "tau_max_yaw_Nm"};
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    ThrustRow row;
+    row.id = t.cell(r, "row");
+    row.label = t.cell(r, "label");
+    row.theta = t.cell(r, "theta");
+    for (int c = 0; c < 3; ++c) {
+      row.itae[c] = t.number(r, std::string("ITAE_") + kCh[c]);
+      row.peak[c] = t.number(r, peaks[c]);
+      row.limit[c] = t.number(r, limits[c]);
+    }
+    row.sum = t.number(r, "itae_sum");
+    row.unlimited = t.number(r, "itae_sum_unlimited");
+    row.chat_stages = t.number(r, "chattering_stages_N");
+    row.chat_samples = t.number(r, "chattering_samples_N");
+    row.nonfinite = t.cell(r, "nonfinite") == "1";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A finite ITAE sum, or +inf for a rollout that blew up (it ranks last).
+double ranked_sum(const ThrustRow& r) { return r.nonfinite || !std::isfinite(r.sum) ? INFINITY : r.sum; }
+
+// "A (x) < B (y) < …" for the given rows, by their ITAE sum under the envelope.
+std::string ordering(std::vector<const ThrustRow*> rows, bool unlimited = false) {
+  auto v = [&](const ThrustRow* r) { return unlimited ? r->unlimited : ranked_sum(*r); };
+  std::stable_sort(rows.begin(), rows.end(), [&](const ThrustRow* a, const ThrustRow* b) { return v(a) < v(b); });
+  std::string s;
+  for (const ThrustRow* r : rows)
+    s += (s.empty() ? "" : " < ") + r->label + " (" + (std::isfinite(v(r)) ? f4(v(r)) : "not finite") + ")";
+  return s;
+}
+
+// The verdict on one group (the FSMC row against its three baselines): which baselines the
+// FSMC beats in the ITAE sum and in how many channels.
+struct GroupVerdict {
+  bool fsmc_lowest = true;
+  std::vector<std::string> beaten, not_beaten;
+  std::string channels;
+};
+GroupVerdict group_verdict(const ThrustRow& fsmc, const std::vector<const ThrustRow*>& baselines) {
+  GroupVerdict g;
+  for (const ThrustRow* b : baselines) {
+    const bool wins = ranked_sum(fsmc) < ranked_sum(*b);
+    (wins ? g.beaten : g.not_beaten).push_back(b->label);
+    if (!wins) g.fsmc_lowest = false;
+    int ch = 0;
+    for (int c = 0; c < 3; ++c) ch += fsmc.itae[c] < b->itae[c];
+    g.channels += (g.channels.empty() ? "" : ", ") + std::to_string(ch) + "/3 vs " + b->label;
+  }
+  return g;
+}
+
+void write_thrust_study(std::ostream& md, const fs::path& dir, const json& run, const std::vector<Figure>& figs) {
+  md << "## 10. Under a thrust envelope (beyond the paper)\n\n";
+  if (!has_thrust_study(dir, run)) {
+    md << "Not part of this run (made before the thrust-envelope study existed).\n\n";
+    return;
+  }
+  const json& info = run["thrust_envelope"];
+  const std::vector<ThrustRow> rows = thrust_rows(CsvTable::read(dir / "thrust_envelope.csv"));
+  auto find = [&](const std::string& id) -> const ThrustRow& {
+    for (const ThrustRow& r : rows)
+      if (r.id == id) return r;
+    throw std::runtime_error("thrust_envelope.csv: no row " + id);
+  };
+  std::string sets;
+  for (const json& a : info["overrides"]) sets += (sets.empty() ? "" : " --set ") + a.get<std::string>();
+  const json& lim = info["tau_max"];
+  md << "The paper's results assume unlimited thrust (§4 gives the peaks they need). Here the scenario of every "
+        "other section is kept, and the only change is the thrust envelope of the `realistic` suite "
+        "(docs/problems.md): |τ| ≤ "
+     << fmt("%g", lim[0].get<double>()) << " N surge, " << fmt("%g", lim[1].get<double>()) << " N sway, "
+     << fmt("%g", lim[2].get<double>())
+     << " N·m yaw, applied by saturation (`--set " << sets
+     << "`); horizon, step, reference, initial state, model and the absence of noise are those of the paper "
+        "scenario. Two questions: how do the committed parameter sets (Table 3 SMC and our three PSO tunings, as in "
+        "§4) fare when the thrust they command is clipped, and which controller wins when each family is re-tuned "
+        "under the envelope by the same PSO (settings, budget and seed of §6, in `tuning/<family>-pso-thrust/`)? "
+        "Peaks are max |τ| over every evaluation of the law (I16); chattering as in §4.\n\n";
+
+  // The checks and the verdict, from the numbers.
+  double worst_ratio = 0;
+  std::string worst;
+  for (const ThrustRow& r : rows)
+    for (int c = 0; c < 3; ++c)
+      if (r.limit[c] > 0 && r.peak[c] / r.limit[c] > worst_ratio) {
+        worst_ratio = r.peak[c] / r.limit[c];
+        worst = r.label + ", " + kChPretty[c];
+      }
+  const bool within = worst_ratio <= 1.0 + 1e-12;
+  const ThrustRow& fc = find("fsmc-pso");
+  const std::vector<const ThrustRow*> committed_base = {&find("paper-smc"), &find("smc-pso"), &find("sta-pso")};
+  const ThrustRow& fr = find("fsmc-pso-thrust");
+  const std::vector<const ThrustRow*> retuned_base = {&find("paper-smc"), &find("smc-pso-thrust"),
+                                                      &find("sta-pso-thrust")};
+  const GroupVerdict gc = group_verdict(fc, committed_base);
+  const GroupVerdict gr = group_verdict(fr, retuned_base);
+  std::vector<const ThrustRow*> committed = committed_base, retuned = retuned_base;
+  committed.push_back(&fc);
+  retuned.push_back(&fr);
+  std::string worst_loss;
+  double worst_factor = 0;
+  for (const ThrustRow* r : committed)
+    if (r->unlimited > 0 && ranked_sum(*r) / r->unlimited > worst_factor) {
+      worst_factor = ranked_sum(*r) / r->unlimited;
+      worst_loss = r->label;
+    }
+
+  md << "**Verdict.** Without the envelope the committed sets rank " << ordering(committed, true)
+     << ". Under the envelope, unchanged, they rank " << ordering(committed) << ": FSMC-PSO "
+     << (gc.fsmc_lowest ? "still has the lowest ITAE sum"
+                        : "no longer has the lowest ITAE sum (it loses to " + join(gc.not_beaten) + ")")
+     << " (lower ITAE per channel: " << gc.channels << "); the envelope costs most to " << worst_loss << " (ITAE sum ×"
+     << fmt("%.3g", worst_factor) << "). Re-tuned under the envelope, the ranking is " << ordering(retuned)
+     << ": FSMC "
+     << (gr.fsmc_lowest ? "has the lowest ITAE sum"
+                        : "does not have the lowest ITAE sum (it loses to " + join(gr.not_beaten) + ")")
+     << " (lower ITAE per channel: " << gr.channels << "). "
+     << (gc.fsmc_lowest && gr.fsmc_lowest
+             ? "The paper's ordering, FSMC-PSO first, survives a real thrust envelope in both readings."
+             : gr.fsmc_lowest ? "The paper's ordering survives only when the gains are re-tuned for the envelope."
+             : gc.fsmc_lowest ? "The paper's ordering survives with the committed gains but not after re-tuning "
+                                "every family for the envelope."
+                              : "The paper's ordering, FSMC-PSO first, does not survive a real thrust envelope.")
+     << " Every peak is " << (within ? "within" : "OUTSIDE")
+     << " the envelope (largest peak / limit: " << fmt("%.4f", worst_ratio) << ", " << worst << ").\n\n";
+
+  md << "| controller | θ | ITAE x | ITAE y | ITAE ψ | ITAE sum | rank | ITAE sum, unlimited | peak surge (N) | "
+        "peak sway (N) | peak yaw (N·m) | chattering, stages (N) | chattering, t_n (N) |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const ThrustRow& r : rows) {
+    int rank = 1;
+    for (const ThrustRow& o : rows) rank += ranked_sum(o) < ranked_sum(r);
+    md << "| " << r.label << " | " << (r.theta == "retuned" ? "re-tuned" : "committed") << " | " << f4(r.itae[0])
+       << " | " << f4(r.itae[1]) << " | " << f4(r.itae[2]) << " | "
+       << (r.nonfinite ? std::string("not finite") : f4(r.sum)) << " | " << rank << " | " << f4(r.unlimited) << " | "
+       << fmt("%.4g", r.peak[0]) << " | " << fmt("%.4g", r.peak[1]) << " | " << fmt("%.4g", r.peak[2]) << " | "
+       << fmt("%.4g", r.chat_stages) << " | " << fmt("%.4g", r.chat_samples) << " |\n";
+  }
+  md << "\nThe rank is over all seven rows. Re-simulate a row with `auvtune simulate --controller <family> --params "
+        "<params file or tuning/<dir>/summary.json> --set "
+     << sets << "`. All columns: `thrust_envelope.csv`.\n\n";
+  md << figure_md(figs, "thrust_envelope");
+}
+
+// ---- 11. Files
 
 void write_files(std::ostream& md) {
-  md << "## 10. Files\n\n";
+  md << "## 11. Files\n\n";
   md << "- `run.json` — settings, scenario, stage times, machine\n";
   md << "- `params/*.json` — every parameter set (simulate --params)\n";
-  md << "- `tuning/{smc,sta,fsmc}-pso/summary.json`, `trace.csv` — the PSO runs (`--resume` reuses a run whose "
+  md << "- `tuning/{smc,sta,fsmc}-pso/summary.json`, `trace.csv` — the PSO runs (with `-<variant>`: the scheduler study; with `-thrust`: under the thrust envelope) (`--resume` reuses a run whose "
         "summary.json has the same run key; `--force` replaces them)\n";
   md << "- `table4.csv`, `sets.csv`, `improvements.csv`, `horizon_20s.csv`, `step_refinement.csv`, "
         "`integral_surface.csv`, `bounds_check.csv`, `robustness_runs.csv`, `robustness_summary.csv`, "
-        "`fig05_pso_convergence.csv`, `scheduler_study.csv`\n";
+        "`fig05_pso_convergence.csv`, `scheduler_study.csv`, `thrust_envelope.csv`\n";
   md << "- `traces/*.csv`, `robust_paths/*.csv` — the data of the figures; `figures/*.png` with their gnuplot "
         "scripts `figures/*.gp`\n";
 }
@@ -1333,6 +1516,7 @@ void build_markdown(const Data& d, const std::vector<Figure>& figs) {
   write_time_responses(md, d, figs);
   write_inconsistencies(md, d, figs, in_paper_table4, slips);
   write_scheduler_study(md, d.dir, d.run, figs);
+  write_thrust_study(md, d.dir, d.run, figs);
   write_files(md);
   write_file_atomically(d.dir / "reproduction.md", md.str());
 }
@@ -1343,6 +1527,7 @@ void build_reproduction_report(const fs::path& dir, bool render_plots) {
   const Data d = load(dir);
   std::vector<Figure> figs = render_figures(d, render_plots);
   for (Figure& f : render_scheduler_figures(dir, d.run, render_plots)) figs.push_back(std::move(f));
+  for (Figure& f : render_thrust_figures(dir, d.run, render_plots)) figs.push_back(std::move(f));
   build_markdown(d, figs);
 }
 

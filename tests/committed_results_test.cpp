@@ -60,6 +60,26 @@ TEST(CommittedResults, ReproductionRobustnessRunsResimulate) {
   EXPECT_GE(checked, 6);
 }
 
+// The thrust-envelope rows (once the committed reproduction has them): each θ re-simulates
+// under the envelope it records to its ITAE sum and peaks.
+TEST(CommittedResults, ReproductionThrustEnvelopeRowsResimulate) {
+  const fs::path dir = kResults / "reproduction";
+  if (!fs::exists(dir / "thrust_envelope.csv")) GTEST_SKIP() << "committed reproduction predates the thrust study";
+  const CsvTable t = CsvTable::read(dir / "thrust_envelope.csv");
+  ASSERT_EQ(t.size(), 7u);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const fs::path source = dir / t.cell(r, "source");
+    const nlohmann::json p =
+        nlohmann::json::parse(read_file(t.cell(r, "theta") == "retuned" ? source / "summary.json" : source));
+    Scenario s;
+    s.disturbance.tau_max << t.number(r, "tau_max_surge_N"), t.number(r, "tau_max_sway_N"),
+        t.number(r, "tau_max_yaw_Nm");
+    const Indices<double> got = simulate(parse_family(t.cell(r, "controller")), s, to_vector(p.at("params")));
+    EXPECT_EQ(got.objective, t.number(r, "itae_sum")) << t.cell(r, "row");
+    EXPECT_EQ(got.peak_abs_tau[1], t.number(r, "peak_tau_sway_N")) << t.cell(r, "row");
+  }
+}
+
 TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(kResults / "compare" / "runs")) {

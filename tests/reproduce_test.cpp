@@ -6,12 +6,14 @@
 
 #include "tests/cli_runner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,6 +75,11 @@ TEST(Reproduce, WritesEveryExpectedFile) {
     files.push_back(std::string("tuning/fsmc-pso-") + v + "/summary.json");
     files.push_back(std::string("tuning/fsmc-pso-") + v + "/trace.csv");
   }
+  files.push_back("thrust_envelope.csv");
+  for (const char* c : {"smc", "sta", "fsmc"}) {
+    files.push_back(std::string("tuning/") + c + "-pso-thrust/summary.json");
+    files.push_back(std::string("tuning/") + c + "-pso-thrust/trace.csv");
+  }
   for (const char* c : {"smc", "sta", "fsmc"}) {
     files.push_back(std::string("tuning/") + c + "-pso/summary.json");
     files.push_back(std::string("tuning/") + c + "-pso/trace.csv");
@@ -82,7 +89,7 @@ TEST(Reproduce, WritesEveryExpectedFile) {
     for (const char* f : {"fig05_pso_convergence", "fig08_xy", "fig08_xy_table3", "fig09_fsmc_gains", "fig10_pose",
                           "fig11_error", "fig12_velocity", "fig13_control", "fig13_control_zoom", "fig14_robustness",
                           "fig14_xy_noise", "fig14_ey_noise", "step_refinement", "scheduler_gains",
-                          "scheduler_gains_zoom"}) {
+                          "scheduler_gains_zoom", "thrust_envelope"}) {
       files.push_back(std::string("figures/") + f + ".png");
       files.push_back(std::string("figures/") + f + ".gp");
     }
@@ -136,6 +143,59 @@ TEST(Reproduce, SchedulerStudyRowsReSimulateAndTheDifferenceRowIsTheFsmcPsoRun) 
   const std::string md = auvtune::read_file(d / "reproduction.md");
   EXPECT_NE(md.find("FSMC scheduler variants"), std::string::npos);
   EXPECT_NE(md.find("fixed_lambda"), std::string::npos);
+}
+
+// The thrust-envelope section: the committed sets and the three re-tunings under the
+// realistic suite's envelope; every peak within it, the re-tuned rows re-simulate through
+// the CLI with the envelope given as --set, and the committed rows are the Table 4 sets.
+TEST(Reproduce, ThrustEnvelopeRowsStayWithinTheEnvelopeAndReSimulate) {
+  const fs::path& d = tiny_run();
+  const auvtune::CsvTable t = auvtune::CsvTable::read(d / "thrust_envelope.csv");
+  ASSERT_EQ(t.size(), 7u);  // 4 committed sets + 3 re-tunings
+  const auvtune::CsvTable sets = auvtune::CsvTable::read(d / "sets.csv");
+  const auto info = nlohmann::json::parse(auvtune::read_file(d / "run.json"));
+  std::string envelope;
+  for (const auto& a : info["thrust_envelope"]["overrides"]) envelope += " --set " + a.get<std::string>();
+  EXPECT_NE(envelope.find("actuator.tau_max_sway=1000"), std::string::npos) << envelope;
+  const char* peaks[3] = {"peak_tau_surge_N", "peak_tau_sway_N", "peak_tau_yaw_Nm"};
+  const char* limits[3] = {"tau_max_surge_N", "tau_max_sway_N", "tau_max_yaw_Nm"};
+  const double expected_limit[3] = {1000.0, 1000.0, 300.0};
+  std::vector<int> ranks;
+  int retuned = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::string id = t.cell(r, "row");
+    SCOPED_TRACE(id);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(t.number(r, limits[c]), expected_limit[c]);
+      EXPECT_GT(t.number(r, peaks[c]), 0.0);
+      EXPECT_LE(t.number(r, peaks[c]), expected_limit[c] * (1.0 + 1e-12));
+    }
+    EXPECT_EQ(t.number(r, "itae_sum"), t.number(r, "ITAE_x") + t.number(r, "ITAE_y") + t.number(r, "ITAE_psi"));
+    ranks.push_back(std::stoi(t.cell(r, "rank")));
+    std::string params_file = (d / t.cell(r, "source")).string();
+    if (t.cell(r, "theta") == "retuned") {
+      ++retuned;
+      params_file = (d / t.cell(r, "source") / "summary.json").string();
+      const auto s = nlohmann::json::parse(auvtune::read_file(params_file));
+      EXPECT_EQ(s["evaluations_used"].get<int>(), 100);
+      EXPECT_EQ(t.number(r, "itae_sum"), t.number(r, "found_cost"));
+    } else {
+      // Unchanged θ: without the envelope it is the Table 4 row of that set.
+      EXPECT_EQ(t.number(r, "itae_sum_unlimited"), sets.number(sets.find({{"set", id}}), "itae_sum"));
+    }
+    const CliRun sim = run("simulate --controller " + t.cell(r, "controller") + " --params " + params_file +
+                           " --json --set simulation.horizon=3" + envelope);
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    const auto j = nlohmann::json::parse(sim.output);
+    EXPECT_EQ(j["objective"].get<double>(), t.number(r, "itae_sum"));
+  }
+  EXPECT_EQ(retuned, 3);
+  std::sort(ranks.begin(), ranks.end());
+  EXPECT_EQ(ranks, (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  const std::string md = auvtune::read_file(d / "reproduction.md");
+  EXPECT_NE(md.find("Under a thrust envelope"), std::string::npos);
+  EXPECT_NE(md.find("only change is the thrust envelope"), std::string::npos);
+  EXPECT_NE(md.find("Every peak is within the envelope"), std::string::npos);
 }
 
 TEST(Reproduce, ReportNamesEverySpecSection7ItemAndTheRunSettings) {
@@ -225,11 +285,29 @@ TEST(Reproduce, RerunReusesFinishedPsoRunsAndReproducesTheTables) {
   EXPECT_EQ(other.exit_code, 2) << other.output;
   EXPECT_NE(other.output.find("budget: 100 on disk, 101 now"), std::string::npos) << other.output;
   EXPECT_FALSE(fs::exists(copy / "run.json"));
+  // A tuning without the envelope where the one under the envelope belongs is refused: the
+  // run key covers the envelope.
+  {
+    const fs::path swapped = base_dir() / "swapped";
+    fs::remove_all(swapped);
+    fs::create_directories(swapped);
+    fs::copy(d / "tuning", swapped / "tuning", fs::copy_options::recursive);
+    fs::remove_all(swapped / "tuning" / "sta-pso-thrust");
+    fs::copy(d / "tuning" / "sta-pso", swapped / "tuning" / "sta-pso-thrust", fs::copy_options::recursive);
+    const CliRun mismatch = run("reproduce" + kTinyArgs + " --resume --out " + swapped.string());
+    EXPECT_EQ(mismatch.exit_code, 2) << mismatch.output;
+    EXPECT_NE(mismatch.output.find("sta-pso-thrust"), std::string::npos) << mismatch.output;
+    EXPECT_NE(mismatch.output.find("tau_max"), std::string::npos) << mismatch.output;
+    EXPECT_FALSE(fs::exists(swapped / "run.json"));
+    fs::remove_all(swapped);
+  }
   const CliRun r = run("reproduce" + kTinyArgs + " --resume --out " + copy.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto info = nlohmann::json::parse(auvtune::read_file(copy / "run.json"));
   EXPECT_EQ(info["reused_tunings"].size(), 3u) << info.dump();
   EXPECT_EQ(info["scheduler_study"]["reused_tunings"].size(), 3u) << info.dump();
+  EXPECT_EQ(info["thrust_envelope"]["reused_tunings"].size(), 3u) << info.dump();
+  EXPECT_EQ(auvtune::read_file(copy / "thrust_envelope.csv"), auvtune::read_file(d / "thrust_envelope.csv"));
   EXPECT_EQ(auvtune::read_file(copy / "scheduler_study.csv"), auvtune::read_file(d / "scheduler_study.csv"));
   EXPECT_EQ(auvtune::read_file(copy / "table4.csv"), auvtune::read_file(d / "table4.csv"));
   EXPECT_EQ(auvtune::read_file(copy / "robustness_runs.csv"), auvtune::read_file(d / "robustness_runs.csv"));
