@@ -501,7 +501,7 @@ void run_thrust_study(const ReproduceOptions& o, const Scenario& scenario, const
   for (int i = 0; i < n_families; ++i) {
     std::string upper = family_name(families[i]);
     for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    add_row(thrust_dir_name(families[i]), upper + "-PSO (re-tuned, envelope)", "retuned",
+    add_row(thrust_dir_name(families[i]), upper + "-PSO (re-tuned under the envelope)", "retuned",
             "tuning/" + thrust_dir_name(families[i]), families[i], from_json(tuned[i]["params"]));
     rows.back().found_cost = tuned[i]["best_cost"].get<double>();
   }
