@@ -1380,6 +1380,7 @@ struct GroupVerdict {
   bool fsmc_lowest = true;
   std::vector<std::string> beaten, not_beaten;
   std::string channels;
+  std::string margin;  // the ITAE sum gap to the best baseline, in words
 };
 GroupVerdict group_verdict(const ThrustRow& fsmc, const std::vector<const ThrustRow*>& baselines) {
   GroupVerdict g;
@@ -1390,6 +1391,14 @@ GroupVerdict group_verdict(const ThrustRow& fsmc, const std::vector<const Thrust
     int ch = 0;
     for (int c = 0; c < 3; ++c) ch += fsmc.itae[c] < b->itae[c];
     g.channels += (g.channels.empty() ? "" : ", ") + std::to_string(ch) + "/3 vs " + b->label;
+  }
+  const ThrustRow* best = nullptr;
+  for (const ThrustRow* b : baselines)
+    if (!best || ranked_sum(*b) < ranked_sum(*best)) best = b;
+  if (best && std::isfinite(ranked_sum(*best)) && std::isfinite(ranked_sum(fsmc))) {
+    const double pct = 100.0 * (ranked_sum(fsmc) - ranked_sum(*best)) / ranked_sum(*best);
+    g.margin = pct < 0 ? fmt("%.2f %% below", -pct) + " the best baseline, " + best->label
+                       : fmt("%.2f %% above", pct) + " the best baseline, " + best->label;
   }
   return g;
 }
@@ -1452,20 +1461,21 @@ void write_thrust_study(std::ostream& md, const fs::path& dir, const json& run, 
 
   md << "**Verdict.** Without the envelope the committed sets rank " << ordering(committed, true)
      << ". Under the envelope, unchanged, they rank " << ordering(committed) << ": FSMC-PSO "
-     << (gc.fsmc_lowest ? "still has the lowest ITAE sum"
-                        : "no longer has the lowest ITAE sum (it loses to " + join(gc.not_beaten) + ")")
-     << " (lower ITAE per channel: " << gc.channels << "); the envelope costs most to " << worst_loss << " (ITAE sum ×"
+     << (gc.fsmc_lowest ? "has the lowest ITAE sum"
+                        : "does not have the lowest ITAE sum (it loses to " + join(gc.not_beaten) + ";")
+     << (gc.fsmc_lowest ? " (" : " ") << gc.margin << "; lower ITAE per channel: " << gc.channels << "); the envelope costs most to " << worst_loss << " (ITAE sum ×"
      << fmt("%.3g", worst_factor) << "). Re-tuned under the envelope, the ranking is " << ordering(retuned)
      << ": FSMC "
      << (gr.fsmc_lowest ? "has the lowest ITAE sum"
-                        : "does not have the lowest ITAE sum (it loses to " + join(gr.not_beaten) + ")")
-     << " (lower ITAE per channel: " << gr.channels << "). "
+                        : "does not have the lowest ITAE sum (it loses to " + join(gr.not_beaten) + ";")
+     << (gr.fsmc_lowest ? " (" : " ") << gr.margin << "; lower ITAE per channel: " << gr.channels << "). "
      << (gc.fsmc_lowest && gr.fsmc_lowest
-             ? "The paper's ordering, FSMC-PSO first, survives a real thrust envelope in both readings."
-             : gr.fsmc_lowest ? "The paper's ordering survives only when the gains are re-tuned for the envelope."
-             : gc.fsmc_lowest ? "The paper's ordering survives with the committed gains but not after re-tuning "
-                                "every family for the envelope."
-                              : "The paper's ordering, FSMC-PSO first, does not survive a real thrust envelope.")
+             ? "The paper's ordering, FSMC-PSO first, holds under a real thrust envelope in both readings."
+             : gr.fsmc_lowest ? "The paper's ordering, FSMC-PSO first, holds under the envelope only when every "
+                                "family is re-tuned for it."
+             : gc.fsmc_lowest ? "The paper's ordering, FSMC-PSO first, holds under the envelope with the committed "
+                                "gains, but not once every family is re-tuned for the envelope."
+                              : "The paper's ordering, FSMC-PSO first, does not hold under a real thrust envelope.")
      << " Every peak is " << (within ? "within" : "OUTSIDE")
      << " the envelope (largest peak / limit: " << fmt("%.4f", worst_ratio) << ", " << worst << ").\n\n";
 
