@@ -559,7 +559,7 @@ void write_run_overview(std::ostream& md, const Data& d) {
   {
     bool first = true;
     for (const char* k : {"tuning_smc", "tuning_sta", "tuning_fsmc", "nominal", "horizon_20s", "step_refinement",
-                          "robustness", "report_and_plots"}) {
+                          "robustness", "scheduler_study", "thrust_envelope", "report_and_plots"}) {
       if (!run["stages_s"].contains(k)) continue;
       md << (first ? "" : ", ") << k << " " << fmt("%.1f s", run["stages_s"][k].get<double>());
       first = false;
