@@ -178,7 +178,14 @@ TEST_F(Compare, QuickWritesEveryOutput) {
 
 TEST_F(Compare, RefusesToOverwriteWithoutResume) {
   ASSERT_EQ(reference_exit_, 0);
-  const CliRun r = run("compare" + kTiny + "--out " + reference_->string());
+  // Another test process may be resuming the shared reference at this moment (holding its
+  // lock, which is refused first, with another message): try again until it is free.
+  CliRun r = run("compare" + kTiny + "--out " + reference_->string());
+  for (int attempt = 0; attempt < 3000 && r.exit_code == 2 && r.output.find("is in use") != std::string::npos;
+       ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    r = run("compare" + kTiny + "--out " + reference_->string());
+  }
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
 }
