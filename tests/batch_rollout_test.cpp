@@ -7,6 +7,8 @@
 // EXPECT_EQ on the value but also well-defined for an index that overflowed to NaN.
 #include <gtest/gtest.h>
 
+#include "tests/bit_pattern.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -22,11 +24,7 @@
 namespace auvtune {
 namespace {
 
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
+using testing::bits;
 
 // The stage indices of a rollout that went non-finite can be NaN (∞ − ∞ between two
 // stages of the last step); which NaN (its sign bit) the scalar and the SIMD instruction

@@ -3,6 +3,8 @@
 // NaN), for each chunk layout (N = 1, 2, 4, 8, 3).
 #include <gtest/gtest.h>
 
+#include "tests/bit_pattern.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -14,11 +16,7 @@
 namespace auvtune {
 namespace {
 
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
+using testing::bits;
 
 const std::vector<double>& values() {
   static const std::vector<double> v = {
