@@ -924,7 +924,12 @@ void write_setup_markdown(std::ostream& md, const CompareConfig& config, const R
        << ". A gradient evaluation (ceres::Jet forward-mode autodiff through the whole rollout) costs about "
           "20 rollouts, counts as one evaluation of the budget, and differentiates sign(), whose derivative is "
           "zero almost everywhere (docs/model.md): `--tuners all` runs them.";
-  md << "\n- Every run: one thread, its own directory `runs/<controller>/<tuner>/seed-<k>/`; runs on disk: " << loaded
+  md << "\n- Every run made here: one thread; every run in its own directory "
+        "`runs/<controller>/<tuner>/seed-<k>/`"
+     << (config.included_tuners.empty() ? std::string()
+                                        : std::string(" (an included run keeps the threads it was made with, in its "
+                                                      "summary.json)"))
+     << "; runs on disk: " << loaded
      << " of " << planned << ".\n- Execution: " << setup.execution << ".\n";
   md << "- Wall time: " << fmt(sessions.elapsed_s, 5) << " s over " << sessions.list.size()
      << " session(s) (`wall/sessions.csv`); the runs themselves took " << fmt(run_wall, 5)
