@@ -176,7 +176,7 @@ const std::vector<Field>& schema() {
                         },
                         [](const Scenario& s) { return static_cast<std::uint64_t>(s.fuzzy.centroid_samples); }));
     // Scheduler variants of the FSMC (docs/model.md, "Scheduler variants").
-    f.push_back(text("fuzzy.sdot", "FSMC's ṡ input: difference (default) | fixed_lambda | lowpass",
+    f.push_back(text("fuzzy.sdot", "FSMC's ṡ input: lowpass (default) | difference (the paper's reading) | fixed_lambda",
                      [](Scenario& s, const std::string& v) {
       std::string names;
       for (const SdotKindName& e : kSdotKinds) {

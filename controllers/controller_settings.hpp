@@ -17,9 +17,10 @@ enum class CentroidKind { kExact, kSampled };
 
 // How the FSMC estimates the scheduler's input ṡ (docs/model.md, "Scheduler variants").
 enum class SdotKind {
-  kDifference,   // backward difference of s built with the λ in force (the paper's reading)
+  kDifference,   // backward difference of s built with the λ in force (the paper's reading;
+                 // drives a step-to-step cycle of the gains, docs/model.md)
   kFixedLambda,  // backward difference of s̄ = ė + λ̄e, λ̄ = the middle λ peak (fixed per rollout)
-  kLowpass,      // the backward difference of kDifference through a first-order low-pass
+  kLowpass,      // the backward difference of kDifference through a first-order low-pass (default)
 };
 
 // Fuzzy gain scheduler settings of the FSMC (docs/model.md).
@@ -30,11 +31,16 @@ struct FuzzySettings {
   double k_lo = 0.1, k_hi = 150.0;           // output universe of k
   CentroidKind centroid = CentroidKind::kExact;
   int centroid_samples = 101;  // for CentroidKind::kSampled (MATLAB's default)
-  SdotKind sdot = SdotKind::kDifference;
+  SdotKind sdot = SdotKind::kLowpass;
   double sdot_tau_s = 0.05;      // time constant of the kLowpass filter (s), > 0
   double lambda_rate_max = 0.0;  // max |dλ/dt| of the scheduled λ (1/s per s); 0 = no limit
   double k_rate_max = 0.0;       // max |dk/dt| of the scheduled k (k's unit per s); 0 = no limit
   bool is_default_scheduler() const {
+    return sdot == SdotKind::kLowpass && sdot_tau_s == 0.05 && lambda_rate_max == 0.0 && k_rate_max == 0.0;
+  }
+  // The paper's reading, the default of auvtune 0.2 before the low-pass became the default
+  // (run keys of runs made with it do not name a scheduler, experiments/run_store.cpp).
+  bool is_difference_scheduler() const {
     return sdot == SdotKind::kDifference && sdot_tau_s == 0.05 && lambda_rate_max == 0.0 && k_rate_max == 0.0;
   }
 };

@@ -5,10 +5,12 @@
 //   ṡ_i ≈ (s_i(t_n) − s_i(t_{n−1})) / h   (0 at n = 0)
 //   a = min(|s_i| / S_i, 1),  b = min(|ṡ_i| / Ṡ_i, 1)  →  (λ_i, k_i) = scheduler(a, b; Θ)
 // Scheduler variants (FuzzySettings::sdot, lambda_rate_max, k_rate_max; docs/model.md):
-//   difference    ṡ as above (default);
+//   difference    ṡ as above (the paper's reading; its Δλ·e/h term drives a step-to-step
+//                 cycle of the gains);
 //   fixed_lambda  ṡ from s̄_i = ė_i + λ̄_i e_i, λ̄_i = the middle λ peak, so the scheduler's
 //                 own Δλ does not enter ṡ (a and the law still use the λ in force);
-//   lowpass       ṡ_f ← ṡ_f + α (ṡ − ṡ_f), α = 1 − exp(−h/τ), ṡ_f = 0 at n = 0;
+//   lowpass       ṡ_f ← ṡ_f + α (ṡ − ṡ_f), α = 1 − exp(−h/τ), ṡ_f = 0 at n = 0 (default,
+//                 τ = 50 ms);
 //   rate limits   λ_n = λ_{n−1} + clamp(λ* − λ_{n−1}, ±r_λ h), the same for k.
 // The scheduler's memory (s_{n−1}, ṡ_f, the gains in force) is discrete state held between
 // control samples and updated in begin_step, not ODE state: kStates stays 0, so the lanes

@@ -83,9 +83,10 @@ json scenario_to_json(const Scenario& s) {
                 {"k_universe", {s.fuzzy.k_lo, s.fuzzy.k_hi}},
                 {"centroid", s.fuzzy.centroid == CentroidKind::kExact ? "exact" : "sampled"},
                 {"centroid_samples", s.fuzzy.centroid_samples}};
-  // Only a non-default scheduler is named, so the run keys of runs made with today's
-  // scheduler (the committed references) stay what they were.
-  if (!s.fuzzy.is_default_scheduler())
+  // A scheduler other than the difference form is named (the low-pass default included), so
+  // the keys of runs made while the difference form was the default stay what they were and
+  // cannot be taken for runs of the low-pass default.
+  if (!s.fuzzy.is_difference_scheduler())
     j["fuzzy"]["scheduler"] = {{"sdot", sdot_kind_name(s.fuzzy.sdot)}, {"sdot_tau_s", s.fuzzy.sdot_tau_s},
                                {"lambda_rate_max", s.fuzzy.lambda_rate_max}, {"k_rate_max", s.fuzzy.k_rate_max}};
   return j;
@@ -105,6 +106,9 @@ json run_key(const TuningRequest& r) {
   j["bounds"] = bounds;
   j["gradient_boundary_layer"] = r.gradient_boundary_layer;
   j["scenario"] = scenario_to_json(r.scenario);
+  // The scheduler is the FSMC's alone: the other families' keys do not depend on it.
+  const bool fsmc = family_name(r.family) == std::string("fsmc");
+  if (!fsmc) j["scenario"]["fuzzy"].erase("scheduler");
   // Only a non-default objective is named, so the keys of ITAE-sum runs (the committed
   // references) stay what they were.
   if (!r.objective.is_default()) {
@@ -113,7 +117,10 @@ json run_key(const TuningRequest& r) {
     o["effort_weight"] = r.objective.effort_weight;
     o["effort_reference_n2s"] = r.objective.effort_reference_n2s;
     json set = json::array();
-    for (const Scenario& s : r.objective.scenario_set) set.push_back(scenario_to_json(s));
+    for (const Scenario& s : r.objective.scenario_set) {
+      set.push_back(scenario_to_json(s));
+      if (!fsmc) set.back()["fuzzy"].erase("scheduler");
+    }
     o["scenario_set"] = set;
     o["part_labels"] = r.objective.part_labels;
     j["objective"] = o;

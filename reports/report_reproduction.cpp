@@ -32,6 +32,22 @@ const char* kChPretty[3] = {"x", "y", "ψ"};
 std::string fmt(const char* f, double x) { return format_printf(f, x); }
 // Table 4 style: 4 decimals, or 4 significant digits for large values.
 std::string f4(double x) { return std::abs(x) >= 1000 ? fmt("%.4g", x) : fmt("%.4f", x); }
+
+// How the run's FSMC forms its ṡ input, from the scenario's fuzzy block (run_store.cpp
+// names the scheduler unless it is the plain difference).
+std::string sdot_description(const json& fz) {
+  if (!fz.contains("scheduler")) return "ṡ by a backward difference of s (`difference`)";
+  const json& sch = fz["scheduler"];
+  const std::string kind = sch["sdot"].get<std::string>();
+  std::string out = kind == "lowpass"        ? "ṡ by a backward difference of s through a first-order low-pass, τ = " +
+                                                  fmt("%g", 1000.0 * sch["sdot_tau_s"].get<double>()) + " ms (`lowpass`)"
+                    : kind == "fixed_lambda" ? "ṡ by a backward difference of ė + λ̄e, λ̄ the middle λ peak (`fixed_lambda`)"
+                                             : "ṡ by a backward difference of s (`difference`)";
+  if (sch["lambda_rate_max"].get<double>() > 0 || sch["k_rate_max"].get<double>() > 0)
+    out += ", gain rates limited to |dλ/dt| ≤ " + fmt("%g", sch["lambda_rate_max"].get<double>()) + ", |dk/dt| ≤ " +
+           fmt("%g", sch["k_rate_max"].get<double>()) + " (0 = none)";
+  return out;
+}
 std::string f3(double x) { return std::abs(x) >= 1000 ? fmt("%.4g", x) : fmt("%.3f", x); }
 std::string pct_plain(double x) { return fmt("%.2f %%", x); }
 std::string dev(double rel) {
@@ -769,9 +785,11 @@ void write_scenario_choices(std::ostream& md, const Data& d) {
        << fz["s_range"][1].get<double>() << ", " << fz["s_range"][2].get<double>() << "], Ṡ = ["
        << fz["sdot_range"][0].get<double>() << ", " << fz["sdot_range"][1].get<double>() << ", "
        << fz["sdot_range"][2].get<double>()
-       << "]; ṡ by a backward difference; gains updated once per step and held | the paper's text names the tracking "
+       << "]; " << sdot_description(fz)
+       << "; gains updated once per step and held | the paper's text names the tracking "
           "error and its rate as the inputs, its rule table and membership figure use s and ṡ (we follow the table); "
-          "it gives neither the normalisation ranges nor the update rate |\n";
+          "it gives neither the normalisation ranges, nor how ṡ is obtained, nor the update rate; a plain backward "
+          "difference (`--set fuzzy.sdot=difference`) makes the gains cycle from step to step (section 9) |\n";
     md << "| fuzzy output universes | λ ∈ [" << fz["lambda_universe"][0].get<double>() << ", "
        << fz["lambda_universe"][1].get<double>() << "], k ∈ [" << fz["k_universe"][0].get<double>() << ", "
        << fz["k_universe"][1].get<double>()
@@ -1272,7 +1290,8 @@ void write_scheduler_study(std::ostream& md, const fs::path& dir, const json& ru
   md << "The FSMC builds s with the λ in force and schedules λ from s and from ṡ, a backward difference of s; a "
         "change of λ therefore enters ṡ as Δλ·e/h, which can drive a period-2 cycle of the gains "
         "(docs/model.md, \"Scheduler variants\"). Each variant below was re-tuned by the same PSO as FSMC-PSO "
-        "(same settings, budget, seed); `difference` is the scheduler of every other section of this report. "
+        "(same settings, budget, seed); `lowpass` (τ = 50 ms), the default, is the scheduler of every other "
+        "section of this report, and its rows are the FSMC-PSO set of Table 4. "
         "Statistics over the first " << fmt("%g", study["early_s"].get<double>())
      << " s at every step: sign changes of s_y per second, mean and largest |Δλ_y| per step, the fraction of "
         "consecutive λ_y moves that reverse direction, and the share of the chattering index at the samples t_n "
@@ -1298,9 +1317,10 @@ void write_scheduler_study(std::ostream& md, const fs::path& dir, const json& ru
        << fmt("%.3g", t.number(r, "dlambda_max_first_2s_y")) << " | "
        << fmt("%.0f %%", 100.0 * t.number(r, "dlambda_alternation_first_2s_y")) << " | "
        << fmt("%.3g", t.number(r, "dk_max_first_2s_y")) << " |\n";
-  md << "\nThe default scheduler is unchanged in this version (the committed references were tuned with "
-        "`difference`); docs/model.md states which variant is recommended as the next default and why. All "
-        "channels and columns: `scheduler_study.csv`.\n\n";
+  md << "\nThe \"FSMC-PSO\" rows roll out the Table 4 set (tuned with the default `lowpass`) under each variant; "
+        "the re-tuned rows are each variant's own PSO run. `difference`, the paper's reading and auvtune's earlier "
+        "default, is the one whose λ_y jumps and reverses from step to step; docs/model.md says why "
+        "`lowpass` was chosen as the default. All channels and columns: `scheduler_study.csv`.\n\n";
   for (const char* f : {"scheduler_gains_zoom", "scheduler_gains"}) md << figure_md(figs, f);
 }
 

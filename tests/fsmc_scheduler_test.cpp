@@ -1,10 +1,13 @@
 // FSMC scheduler variants (docs/model.md, "Scheduler variants") and the limit-cycle
 // statistics of closed_loop/limit_cycle.hpp: each variant runs identically on the scalar,
 // lanes and Jet paths, the rate limits hold, the scenario keys parse and refuse bad values,
-// the statistics give known answers on synthetic traces, and on the committed fsmc-pso
-// parameters the default `difference` scheduler shows the step-to-step limit cycle while
-// the variants do not.
+// the statistics give known answers on synthetic traces, and on the FSMC-PSO parameters
+// tuned with it the paper's `difference` scheduler shows the step-to-step limit cycle while
+// the variants (the default low-pass among them) do not, nor does the default on the
+// committed parameters tuned with it.
 #include <gtest/gtest.h>
+
+#include "tests/bit_pattern.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -25,11 +28,7 @@
 namespace auvtune {
 namespace {
 
-std::uint64_t bits(double x) {
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
+using testing::bits;
 
 Eigen::VectorXd some_theta() {
   Eigen::VectorXd t(18);
@@ -37,13 +36,16 @@ Eigen::VectorXd some_theta() {
   return t;
 }
 
-// The committed FSMC-PSO parameters of the reproduction (tuned with the difference ṡ).
-Eigen::VectorXd committed_fsmc_pso() {
-  const auto j = nlohmann::json::parse(
-      read_file(std::string(AUVTUNE_TEST_SOURCE_DIR) + "/results/reproduction/params/fsmc-pso.json"));
-  const std::vector<double> p = j.at("params").get<std::vector<double>>();
+// FSMC-PSO parameters of the committed reproduction. The difference-tuned set is the PSO
+// run of its scheduler study with the paper's difference ṡ (tuning/fsmc-pso-difference);
+// the committed fsmc-pso set was tuned with the default low-pass ṡ.
+Eigen::VectorXd params_from(const std::string& relative, const char* key) {
+  const auto j = nlohmann::json::parse(read_file(std::string(AUVTUNE_TEST_SOURCE_DIR) + "/results/reproduction/" + relative));
+  const std::vector<double> p = j.at(key).get<std::vector<double>>();
   return Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<int>(p.size()));
 }
+Eigen::VectorXd committed_fsmc_pso() { return params_from("tuning/fsmc-pso-difference/summary.json", "params"); }
+Eigen::VectorXd committed_default_fsmc_pso() { return params_from("params/fsmc-pso.json", "params"); }
 
 // The variants of the reproduction's scheduler study (experiments/reproduce_run.hpp).
 using Variant = SchedulerVariant;
@@ -58,9 +60,9 @@ Scenario with(const std::vector<std::string>& overrides, double horizon_s) {
 // ---------------------------------------------------------------------------------------
 // The scenario keys
 
-TEST(FsmcScheduler, DefaultIsTheDifferenceWithoutRateLimits) {
+TEST(FsmcScheduler, DefaultIsTheLowpassWithoutRateLimits) {
   const Scenario s = load_scenario("");
-  EXPECT_EQ(s.fuzzy.sdot, SdotKind::kDifference);
+  EXPECT_EQ(s.fuzzy.sdot, SdotKind::kLowpass);
   EXPECT_EQ(s.fuzzy.sdot_tau_s, 0.05);
   EXPECT_EQ(s.fuzzy.lambda_rate_max, 0.0);
   EXPECT_EQ(s.fuzzy.k_rate_max, 0.0);
@@ -153,9 +155,12 @@ TEST(FsmcScheduler, EveryVariantsJetRolloutMatchesDouble) {
 TEST(FsmcScheduler, VariantsChangeTheRolloutAndTauOnlyMattersForLowpass) {
   const Eigen::VectorXd theta = committed_fsmc_pso();
   const ControllerFamily f = parse_family("fsmc");
-  const double base = simulate(f, with({}, 1.0), theta).objective;
+  const double base = simulate(f, with({"sdot=difference"}, 1.0), theta).objective;
   // sdot_tau is read only by the lowpass.
-  EXPECT_EQ(bits(simulate(f, with({"sdot_tau=0.3"}, 1.0), theta).objective), bits(base));
+  EXPECT_EQ(bits(simulate(f, with({"sdot=difference", "sdot_tau=0.3"}, 1.0), theta).objective), bits(base));
+  // The default is the lowpass variant, bit for bit.
+  EXPECT_EQ(bits(simulate(f, with({}, 1.0), theta).objective),
+            bits(simulate(f, with({"sdot=lowpass", "sdot_tau=0.05"}, 1.0), theta).objective));
   for (const Variant& v : variants()) {
     if (v.id == "difference") {
       EXPECT_EQ(bits(simulate(f, with(v.overrides, 1.0), theta).objective), bits(base));
@@ -187,7 +192,7 @@ TEST(FsmcScheduler, FixedLambdaEqualsDifferenceWhenLambdaCannotMove) {
 TEST(FsmcScheduler, RateLimitsBoundEveryGainStep) {
   const double h = 1e-3, r_lambda = 20.0, r_k = 300.0;
   Trace trace;
-  simulate(parse_family("fsmc"), with({"lambda_rate_max=20", "k_rate_max=300"}, 2.0), committed_fsmc_pso(), &trace);
+  simulate(parse_family("fsmc"), with({"sdot=difference", "lambda_rate_max=20", "k_rate_max=300"}, 2.0), committed_fsmc_pso(), &trace);
   ASSERT_GT(trace.size(), 1000u);
   double max_dl = 0, max_dk = 0;
   for (std::size_t n = 1; n < trace.size(); ++n)
@@ -272,12 +277,12 @@ TEST(LimitCycleStats, RefusesShortOrUnorderedTraces) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The limit cycle itself, on the committed fsmc-pso parameters over 2 s
+// The limit cycle itself, on the difference-tuned FSMC-PSO parameters over 2 s
 
 // The statistics of [0.6, 0.8] s, where the cycle was first observed.
-LimitCycleStats window_stats(const std::vector<std::string>& overrides) {
+LimitCycleStats window_stats(const std::vector<std::string>& overrides, const Eigen::VectorXd& theta = committed_fsmc_pso()) {
   Trace trace;
-  simulate(parse_family("fsmc"), with(overrides, 2.0), committed_fsmc_pso(), &trace, 1);
+  simulate(parse_family("fsmc"), with(overrides, 2.0), theta, &trace, 1);
   Trace window;
   for (const TraceRow& row : trace)
     if (row.t_s >= 0.6 - 1e-12 && row.t_s <= 0.8 + 1e-12) window.push_back(row);
@@ -305,6 +310,14 @@ TEST(FsmcScheduler, TheVariantsHaveNoLimitCycleOnTheSameParameters) {
     const LimitCycleStats st = window_stats(v.overrides);
     EXPECT_LT(st.channel[1].lambda_step_max, 0.05);
   }
+}
+
+TEST(FsmcScheduler, TheDefaultHasNoLimitCycleOnItsOwnTunedParameters) {
+  // The committed fsmc-pso set was tuned with the default (low-pass) scheduler; its gains
+  // move smoothly in the same window.
+  const LimitCycleStats st = window_stats({}, committed_default_fsmc_pso());
+  EXPECT_LT(st.channel[1].lambda_step_max, 0.05);
+  EXPECT_LT(st.channel[1].lambda_step_alternation, 0.5);
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ TEST(Reproduce, WritesEveryExpectedFile) {
     files.push_back(std::string("traces/scheduler_") + v + ".csv");
     files.push_back(std::string("traces/scheduler_") + v + "_fsmc-pso.csv");
   }
-  for (const char* v : {"fixed_lambda", "lowpass", "rate_limit"}) {
+  for (const char* v : {"difference", "fixed_lambda", "rate_limit"}) {
     files.push_back(std::string("tuning/fsmc-pso-") + v + "/summary.json");
     files.push_back(std::string("tuning/fsmc-pso-") + v + "/trace.csv");
   }
@@ -108,7 +108,7 @@ TEST(Reproduce, WritesEveryExpectedFile) {
   EXPECT_EQ(auvtune::CsvTable::read(d / "robustness_runs.csv").size(), 72u);
 }
 
-TEST(Reproduce, SchedulerStudyRowsReSimulateAndTheDifferenceRowIsTheFsmcPsoRun) {
+TEST(Reproduce, SchedulerStudyRowsReSimulateAndTheLowpassRowIsTheFsmcPsoRun) {
   const fs::path& d = tiny_run();
   const auvtune::CsvTable t = auvtune::CsvTable::read(d / "scheduler_study.csv");
   ASSERT_EQ(t.size(), 8u);  // 4 variants × {FSMC-PSO θ, re-tuned θ}
@@ -118,7 +118,7 @@ TEST(Reproduce, SchedulerStudyRowsReSimulateAndTheDifferenceRowIsTheFsmcPsoRun) 
     const std::string v = t.cell(r, "variant"), theta = t.cell(r, "theta");
     SCOPED_TRACE(v + " " + theta);
     // Today's scheduler: both rows are the FSMC-PSO set of Table 4.
-    if (v == "difference") {
+    if (v == "lowpass") {
       EXPECT_EQ(t.cell(r, "tuning_dir"), "tuning/fsmc-pso");
       EXPECT_EQ(t.number(r, "itae_sum"), fsmc_pso);
     }

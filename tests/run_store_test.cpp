@@ -49,7 +49,7 @@ std::vector<Mutation> mutations() {
       {"centroid", [](Scenario& s) { s.fuzzy.centroid = CentroidKind::kSampled; }},
       {"centroid_samples", [](Scenario& s) { s.fuzzy.centroid_samples = 1001; }},
       {"sdot", [](Scenario& s) { s.fuzzy.sdot = SdotKind::kFixedLambda; }},
-      {"sdot lowpass", [](Scenario& s) { s.fuzzy.sdot = SdotKind::kLowpass; }},
+      {"sdot difference", [](Scenario& s) { s.fuzzy.sdot = SdotKind::kDifference; }},
       {"sdot_tau", [](Scenario& s) { s.fuzzy.sdot_tau_s = 0.02; }},
       {"lambda_rate_max", [](Scenario& s) { s.fuzzy.lambda_rate_max = 20.0; }},
       {"k_rate_max", [](Scenario& s) { s.fuzzy.k_rate_max = 300.0; }},
@@ -75,7 +75,8 @@ std::vector<Mutation> mutations() {
 }
 
 TEST(RunStore, EveryScenarioFieldChangesTheFingerprint) {
-  const TuningRequest base;
+  TuningRequest base;
+  base.family = parse_family("fsmc");  // the family that reads every field, the scheduler's too
   const std::string f0 = fingerprint(run_key(base));
   int index = 0;
   for (const Mutation& mu : mutations()) {
@@ -85,6 +86,26 @@ TEST(RunStore, EveryScenarioFieldChangesTheFingerprint) {
     EXPECT_FALSE(first_difference(run_key(base), run_key(r)).empty()) << mu.what;
     ++index;
   }
+}
+
+TEST(RunStore, TheSchedulerKeysOnlyTheFsmcAndTheDifferenceFormKeepsTheOlderKeys) {
+  // The FSMC scheduler's settings do not change the key of another family's run.
+  for (const char* family : {"smc", "sta", "pid"}) {
+    TuningRequest base, r;
+    base.family = r.family = parse_family(family);
+    r.scenario.fuzzy.sdot = SdotKind::kDifference;
+    r.scenario.fuzzy.lambda_rate_max = 20.0;
+    EXPECT_EQ(run_key(r), run_key(base)) << family;
+    EXPECT_FALSE(run_key(base)["scenario"]["fuzzy"].contains("scheduler")) << family;
+  }
+  // An FSMC run with the difference form (the default before the low-pass) is keyed without
+  // a scheduler entry, as runs made then were; the low-pass default names itself.
+  TuningRequest difference, lowpass;
+  difference.family = lowpass.family = parse_family("fsmc");
+  difference.scenario.fuzzy.sdot = SdotKind::kDifference;
+  EXPECT_FALSE(run_key(difference)["scenario"]["fuzzy"].contains("scheduler"));
+  ASSERT_TRUE(run_key(lowpass)["scenario"]["fuzzy"].contains("scheduler"));
+  EXPECT_EQ(run_key(lowpass)["scenario"]["fuzzy"]["scheduler"]["sdot"], "lowpass");
 }
 
 TEST(RunStore, ResolvedScenarioSurvivesTheAssignmentsBitForBit) {

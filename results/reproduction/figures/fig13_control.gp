@@ -33,14 +33,14 @@ plot '../traces/sta-pso.csv' using 't_s':'tau_sway_N' with lines lw 1.0 lc rgb '
 set yrange [-176.946:127.439]
 set title 'STA-PSO (ours): tau_3 (N m) (peak 3.4e+04 clipped)'
 plot '../traces/sta-pso.csv' using 't_s':'tau_yaw_Nm' with lines lw 1.0 lc rgb '#2ca02c' dt 1
-set yrange [7099.92:7926.31]
-set title 'FSMC-PSO (ours): tau_1 (N) (peak 2.6e+04 clipped)'
+set yrange [-3534.17:-2311.14]
+set title 'FSMC-PSO (ours): tau_1 (N) (peak 2.2e+04 clipped)'
 plot '../traces/fsmc-pso.csv' using 't_s':'tau_surge_N' with lines lw 1.0 lc rgb '#d62728' dt 1
-set yrange [-4516.18:-1622.68]
-set title 'FSMC-PSO (ours): tau_2 (N) (peak 3.4e+04 clipped)'
+set yrange [-15185.6:-13367.9]
+set title 'FSMC-PSO (ours): tau_2 (N) (peak 3.1e+04 clipped)'
 plot '../traces/fsmc-pso.csv' using 't_s':'tau_sway_N' with lines lw 1.0 lc rgb '#d62728' dt 1
-set yrange [-3016.86:-2720.53]
-set title 'FSMC-PSO (ours): tau_3 (N m) (peak 8e+03 clipped)'
+set yrange [3935.34:4233.37]
+set title 'FSMC-PSO (ours): tau_3 (N m) (peak 8.1e+03 clipped)'
 plot '../traces/fsmc-pso.csv' using 't_s':'tau_yaw_Nm' with lines lw 1.0 lc rgb '#d62728' dt 1
 unset multiplot
 unset output
