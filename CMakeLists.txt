@@ -105,7 +105,7 @@ else()
 endif()
 # objectives/: θ ↦ ITAE sum of a closed-loop rollout, as a tuner objective (+ Jet gradient).
 auvtune_layer(objectives
-  SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp objectives/objective_spec.cpp
+  SOURCES objectives/auv_objective.cpp objectives/auv_gradient.cpp objectives/objective_spec.cpp objectives/auv_multi_objective.cpp
   DEPS auvtune_closed_loop auvtune_tuners Ceres::ceres)
 # problems/: suites of (family × scenario class × objective) with seeded instances.
 auvtune_layer(problems SOURCES problems/problem.cpp problems/reference_value.cpp DEPS auvtune_objectives)
@@ -113,7 +113,7 @@ auvtune_layer(problems SOURCES problems/problem.cpp problems/reference_value.cpp
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/trace_recorder.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
           experiments/reproduce_run.cpp experiments/parameters_io.cpp experiments/run_store.cpp
-          experiments/landscape_slice.cpp
+          experiments/landscape_slice.cpp experiments/front_run.cpp
   DEPS auvtune_problems nlohmann_json::nlohmann_json)
 target_compile_definitions(auvtune_experiments PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
 if(MPI_CXX_FOUND)
@@ -123,10 +123,11 @@ endif()
 # reports/: tables, plots, markdown from the files experiments wrote (never simulate).
 auvtune_layer(reports
   SOURCES reports/compare_report.cpp reports/compare_stats.cpp reports/report_reproduction.cpp reports/suite_report.cpp
+          reports/front_report.cpp
   DEPS auvtune_experiments)
 # cli/: the auvtune command.
 auvtune_layer(cli
-  SOURCES cli/cli.cpp cli/simulate_command.cpp cli/tune_command.cpp cli/compare_command.cpp
+  SOURCES cli/cli.cpp cli/simulate_command.cpp cli/tune_command.cpp cli/front_command.cpp cli/compare_command.cpp
           cli/reproduce_command.cpp cli/problems_command.cpp
   DEPS auvtune_reports CLI11::CLI11)
 target_compile_definitions(auvtune_cli PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
@@ -141,6 +142,10 @@ foreach(f ${AUVTUNE_PAPER_FILES})
   configure_file(${f} ${PROJECT_BINARY_DIR}/share/auvtune/${f} COPYONLY)
 endforeach()
 configure_file(scenarios/paper.toml ${PROJECT_BINARY_DIR}/share/auvtune/scenarios/paper.toml COPYONLY)
+# The committed reproduction's PSO-tuned FSMC (the paper prints no FSMC parameters): one of
+# the four controllers `front` places beside the non-dominated set.
+configure_file(results/reproduction/params/fsmc-pso.json ${PROJECT_BINARY_DIR}/share/auvtune/reproduction/fsmc-pso.json
+               COPYONLY)
 file(GLOB AUVTUNE_SUITE_FILES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS suites/*.toml suites/*_reference.csv)
 foreach(f ${AUVTUNE_SUITE_FILES})
   configure_file(${f} ${PROJECT_BINARY_DIR}/share/auvtune/${f} COPYONLY)
@@ -201,6 +206,7 @@ foreach(dir support paper plant controllers closed_loop tuners objectives proble
 endforeach()
 install(FILES ${AUVTUNE_PAPER_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/paper)
 install(FILES scenarios/paper.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/scenarios)
+install(FILES results/reproduction/params/fsmc-pso.json DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/reproduction)
 install(FILES ${AUVTUNE_SUITE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/auvtune/suites)
 install(EXPORT auvtuneTargets NAMESPACE auvtune:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvtune)
 configure_package_config_file(cmake/auvtuneConfig.cmake.in ${PROJECT_BINARY_DIR}/auvtuneConfig.cmake

@@ -55,6 +55,7 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   add_simulate_command(app);
   add_tune_command(app);
+  add_front_command(app);
   add_compare_command(app);
   add_reproduce_command(app);
   add_problems_command(app);

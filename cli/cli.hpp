@@ -44,6 +44,7 @@ void add_problems_command(CLI::App& app);
 // Each registers its subcommand; the callback runs the command.
 void add_simulate_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
+void add_front_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "tuners/evaluation_budget.hpp"
+#include "tuners/multi_objective_budget.hpp"
 
 namespace auvtune {
 
@@ -27,6 +28,21 @@ class ProgressLine {
   tuners::ProgressCallback callback() const {
     if (!enabled_) return {};
     return [this](const tuners::Progress& p) { (*this)(p); };
+  }
+
+  // A multi-objective run: the hypervolume so far and the size of the non-dominated set.
+  void operator()(const tuners::MultiObjectiveProgress& p) const {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\r\033[K%s  eval %d/%d  hypervolume %.6g  front %d  %.0f eval/s  %s left", label_.c_str(),
+                 p.evaluations, p.budget, p.hypervolume, p.front_size, p.evaluations_per_s,
+                 format_seconds(p.remaining_s).c_str());
+    if (p.finished) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+  tuners::MultiObjectiveProgressCallback multi_objective_callback() const {
+    if (!enabled_) return {};
+    return [this](const tuners::MultiObjectiveProgress& p) { (*this)(p); };
   }
 
   static std::string format_seconds(double s) {
