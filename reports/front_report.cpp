@@ -82,7 +82,7 @@ bool plot_front(const std::filesystem::path& dir) {
   const int n0 = 2 + 1;  // trace.csv: eval, wall_time_s, then the two values
   std::ostringstream p;
   p << "set termoption noenhanced\nset title " << quoted(title) << "\nset xlabel " << quoted(labels[0])
-    << "\nset ylabel " << quoted(labels[1]) << "\nset grid\nset key inside left bottom box opaque spacing 1.15\n"
+    << "\nset ylabel " << quoted(labels[1]) << "\nset grid\nset key outside right top box spacing 1.15\n"
     << axis("x", x) << axis("y", y) << "set arrow from first " << format_double(rx) << ", graph 0 to first "
     << format_double(rx) << ", first " << format_double(ry) << " nohead dt 2 lc rgb '#555555'\n"
     << "set arrow from graph 0, first " << format_double(ry) << " to first " << format_double(rx) << ", first "
@@ -103,7 +103,7 @@ bool plot_front(const std::filesystem::path& dir) {
       << point_types[i % 4] << " ps 2.2 lc rgb '" << colours[i % 4] << "' title " << quoted(label);
   }
   p << "\n";
-  bool ok = render_png(dir / "front.png", p.str(), 1000, 700);
+  bool ok = render_png(dir / "front.png", p.str(), 1280, 700);
 
   std::ostringstream h;
   const double marks_hv = number_of(summary.at("marks_hypervolume"));
