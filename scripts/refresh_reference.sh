@@ -8,6 +8,7 @@
 #   scripts/refresh_reference.sh bench          # scripts/bench.sh → results/bench (benchmark JSON + summary.md)
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
+#   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
 #   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
@@ -21,6 +22,8 @@ case "${1:-}" in
   bench) bash scripts/bench.sh --out results/bench --force --no-build ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
   python) bash scripts/python_compare.sh --out results/python --force ;;
+  fronts) build/auvtune front --controller smc --objectives itae,effort --tuner nsga2 --budget 2000 --seed 1 \
+            --threads 2 --out results/fronts/smc_itae_effort_nsga2 --force ;;
   suite_*) bash scripts/suite_reference.sh "${1#suite_}" --out "suites/${1#suite_}_reference.csv" ;;
-  *) sed -n '2,16p' "$0" >&2; exit 2 ;;
+  *) sed -n '2,17p' "$0" >&2; exit 2 ;;
 esac

@@ -1,13 +1,15 @@
 // Every committed reference result still re-simulates bit for bit with today's code:
 // the reproduction's parameter sets (results/reproduction/sets.csv, params/*.json) give
 // their committed ITAE sums, and every finished run of the committed tournament
-// (results/compare/runs/**/summary.json) gives its best_cost at its best_theta.
+// (results/compare/runs/**/summary.json) gives its best_cost at its best_theta, and every
+// point of the committed front (results/fronts/*/front.csv) its two values.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "closed_loop/controller_family.hpp"
+#include "objectives/auv_multi_objective.hpp"
 #include "support/atomic_file.hpp"
 #include "support/csv.hpp"
 
@@ -94,6 +96,39 @@ TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {
     ++checked;
   }
   EXPECT_GE(checked, 100);
+}
+
+// Each committed front run (auvtune front, nominal scenario): every front point and every
+// mark re-simulates to the values written, bit for bit.
+TEST(CommittedResults, FrontPointsAndMarksResimulate) {
+  int runs = 0;
+  for (const auto& e : fs::directory_iterator(kResults / "fronts")) {
+    if (!e.is_directory()) continue;
+    ++runs;
+    const nlohmann::json s = nlohmann::json::parse(read_file(e.path() / "summary.json"));
+    ASSERT_EQ(s.at("scenario"), "paper") << e.path();
+    const ControllerFamily family = parse_family(s.at("controller").get<std::string>());
+    const std::string pair = s.at("objectives").at("pair").get<std::string>();
+    const std::vector<std::string> columns = s.at("objectives").at("names").get<std::vector<std::string>>();
+    const std::vector<std::string> names = s.at("parameter_names").get<std::vector<std::string>>();
+    const CsvTable front = CsvTable::read(e.path() / "front.csv");
+    ASSERT_EQ(front.size(), s.at("front_size").get<std::size_t>()) << e.path();
+    const AuvMultiObjective objective(family, {Scenario{}}, pair);
+    for (std::size_t r = 0; r < front.size(); ++r) {
+      Eigen::VectorXd theta(static_cast<Eigen::Index>(names.size()));
+      for (std::size_t i = 0; i < names.size(); ++i) theta[static_cast<Eigen::Index>(i)] = front.number(r, names[i]);
+      const Eigen::VectorXd v = objective.evaluate(theta);
+      EXPECT_EQ(v[0], front.number(r, columns[0])) << e.path() << " row " << r;
+      EXPECT_EQ(v[1], front.number(r, columns[1])) << e.path() << " row " << r;
+    }
+    for (const nlohmann::json& m : s.at("marks")) {
+      const AuvMultiObjective on_same(parse_family(m.at("controller").get<std::string>()), {Scenario{}}, pair);
+      const Eigen::VectorXd v = on_same.evaluate(to_vector(m.at("params")));
+      EXPECT_EQ(v[0], m.at("values").at(columns[0]).get<double>()) << m.at("set");
+      EXPECT_EQ(v[1], m.at("values").at(columns[1]).get<double>()) << m.at("set");
+    }
+  }
+  EXPECT_GE(runs, 1);
 }
 
 }  // namespace
