@@ -33,13 +33,17 @@ namespace {
 
 // The reference tournament's tuners: the paper's PSO, a random-search baseline, NLopt's
 // stochastic global CRS2 and deterministic DIRECT-L, three derivative-free local methods
-// from the box centre, and Ceres' trust region on a central-difference gradient. The
+// from the box centre, Ceres' trust region on a central-difference gradient, and the
+// baselines an optimisation researcher asks for first: pagmo's CMA-ES, IPOP-CMA-ES, xNES,
+// DE and SaDE, and Nelder–Mead and BOBYQA restarted from seeded points until the budget is
+// spent (one run per seed, unlike their single deterministic run from the centre). The
 // autodiff (Jet) tuners are left out by default: a gradient rollout with Jet<double, 18>
 // costs ~20 rollouts, and sign() has a zero derivative almost everywhere (docs/model.md); `all`
 // or --tuners adds them.
 const std::vector<std::string> kDefaultTuners = {
     "pso",           "random_search", "nlopt:GN_CRS2_LM",     "nlopt:GN_DIRECT_L",         "nlopt:LN_BOBYQA",
-    "nlopt:LN_SBPLX", "nlopt:LN_NELDERMEAD", "ceres:trust_region_numeric"};
+    "nlopt:LN_SBPLX", "nlopt:LN_NELDERMEAD", "ceres:trust_region_numeric", "pagmo:cmaes", "pagmo:ipop_cmaes",
+    "pagmo:xnes", "pagmo:de", "pagmo:sade", "restart:nlopt:LN_NELDERMEAD", "restart:nlopt:LN_BOBYQA"};
 const std::vector<std::string> kQuickTuners = {"pso", "random_search", "nlopt:GN_CRS2_LM", "nlopt:GN_DIRECT_L",
                                                "nlopt:LN_BOBYQA", "ceres:trust_region_numeric"};
 
@@ -364,7 +368,8 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--tuners", opt->tuners,
                   "comma-separated tuner names, or 'all' (default: pso, random_search, nlopt:GN_CRS2_LM, "
                   "nlopt:GN_DIRECT_L, nlopt:LN_BOBYQA, nlopt:LN_SBPLX, nlopt:LN_NELDERMEAD, "
-                  "ceres:trust_region_numeric)");
+                  "ceres:trust_region_numeric, pagmo:cmaes, pagmo:ipop_cmaes, pagmo:xnes, pagmo:de, pagmo:sade, "
+                  "restart:nlopt:LN_NELDERMEAD, restart:nlopt:LN_BOBYQA)");
   cmd->add_option("--seeds", opt->seeds, "seeds 1..N for stochastic tuners (default 10; --quick 3)");
   cmd->add_option("--budget", opt->budget, "objective evaluations per run (default 5000; --quick 300)");
   cmd->add_option("--threads", opt->threads,

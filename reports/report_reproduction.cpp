@@ -661,7 +661,7 @@ void write_chattering_claim(std::ostream& md, const Data& d) {
      << (d.run["scenario"]["mode"].get<std::string>() == "sampled"
              ? "): in `sampled` mode, as here, τ is held over each step and the two sums are equal.\n"
              : "): in `continuous` mode SMC's sign() switches between the RK4 stages, where the samples do not look, so "
-               "the t_n figure misses most of its switching while the FSMC's gain jumps between steps are seen.\n");
+               "the t_n figure misses most of its switching while the FSMC's changes at t_n (its gains are updated there, once per step) are seen.\n");
   md << "- **Control effort** ∫‖τ‖² dt by the RK4 rule over the stage values (I14): "
      << four("control_effort_stages_N2s", " N² s") << "; by the trapezoid rule over the samples (I9): "
      << four("control_effort_samples_N2s", " N² s") << ".\n";
