@@ -18,11 +18,17 @@
 
 #include "tuners/multi_objective_registry.hpp"
 #include "tuners/tuner_options.hpp"
+#include "tuners/pagmo_common.hpp"
 #include "tuners/uniform_rng.hpp"
 
 namespace auvtune::tuners {
 
 namespace {
+
+using pagmo_common::ceil_div;
+using pagmo_common::pagmo_reason;
+using pagmo_common::pagmo_seed;
+using pagmo_common::uniform_points;
 
 // The private stop signal of the fitness (not a std::exception, so pagmo never mistakes it
 // for one of its own errors).
@@ -231,28 +237,9 @@ int population_size(const Algorithm& a, const Options& o, int budget) {
   return std::max(a.minimum_population(o), a.round_population(std::min(kUsualPopulation, budget / 20)));
 }
 
-unsigned ceil_div(long long a, long long b) { return static_cast<unsigned>((a + b - 1) / b); }
 
-unsigned pagmo_seed(std::uint64_t seed, std::uint64_t stream) {
-  return static_cast<unsigned>(derive_seed(seed, stream) >> 32);
-}
 
-// pagmo's messages are "\nfunction: ...\nwhere: ...\nwhat: <reason>\n": keep the reason.
-std::string pagmo_reason(const std::exception& e) {
-  std::string what = e.what();
-  const std::size_t at = what.find("what: ");
-  if (at != std::string::npos) what = what.substr(at + 6);
-  while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
-  return what;
-}
 
-std::vector<Eigen::VectorXd> uniform_points(const Bounds& b, int count, std::uint64_t seed) {
-  UniformRng rng(seed);
-  std::vector<Eigen::VectorXd> out(static_cast<std::size_t>(count), Eigen::VectorXd(b.lower.size()));
-  for (Eigen::VectorXd& x : out)
-    for (Eigen::Index d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
-  return out;
-}
 
 // Evaluates `points` as one batch and makes them the pagmo population; false if the budget
 // cut the batch.

@@ -29,11 +29,17 @@
 #include <utility>
 
 #include "tuners/pagmo_es.hpp"
+#include "tuners/pagmo_common.hpp"
 #include "tuners/uniform_rng.hpp"
 
 namespace auvtune::tuners {
 
 namespace {
+
+using pagmo_common::ceil_div;
+using pagmo_common::pagmo_reason;
+using pagmo_common::pagmo_seed;
+using pagmo_common::uniform_points;
 
 enum class Algo {
   kCmaes,
@@ -171,16 +177,7 @@ int population_size(Algo a, const PagmoOptions& o, int n, int budget, const std:
   return std::max(minimum, std::min(usual_population(a, n), budget / 20));
 }
 
-unsigned ceil_div(long long a, long long b) { return static_cast<unsigned>((a + b - 1) / b); }
 
-// pagmo's messages are "\nfunction: ...\nwhere: ...\nwhat: <reason>\n": keep the reason.
-std::string pagmo_reason(const std::exception& e) {
-  std::string what = e.what();
-  const std::size_t at = what.find("what: ");
-  if (at != std::string::npos) what = what.substr(at + 6);
-  while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
-  return what;
-}
 
 // "2,3,7" → {2, 3, 7}; false for anything else (empty items, signs, non-digits).
 bool parse_variants(const std::string& text, std::vector<unsigned>* out) {
@@ -376,18 +373,7 @@ bool evolve(const Uda& algo, pagmo::population* pop, RunContext& context) {
   return true;
 }
 
-unsigned pagmo_seed(std::uint64_t seed, std::uint64_t stream) {
-  return static_cast<unsigned>(derive_seed(seed, stream) >> 32);
-}
 
-// `count` points uniform in the box.
-std::vector<Eigen::VectorXd> uniform_points(const Bounds& b, int count, std::uint64_t seed) {
-  UniformRng rng(seed);
-  std::vector<Eigen::VectorXd> out(static_cast<std::size_t>(count), Eigen::VectorXd(b.lower.size()));
-  for (Eigen::VectorXd& x : out)
-    for (Eigen::Index d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
-  return out;
-}
 
 // Evaluates `points` as one batch and makes them the pagmo population (with their values).
 // Returns false if the budget cut the batch. *best: the best value of those evaluated.
