@@ -87,7 +87,7 @@ auvtune_layer(closed_loop
 auvtune_layer(tuners
   SOURCES tuners/ceres_tuner.cpp tuners/evaluation_budget.cpp tuners/nlopt_tuner.cpp tuners/pso.cpp tuners/tuner_options.cpp
           tuners/random_search.cpp tuners/trace.cpp tuners/tuner.cpp tuners/tuner_registry.cpp
-          tuners/pagmo_tuner.cpp tuners/pagmo_es.cpp tuners/restart_tuner.cpp
+          tuners/pagmo_tuner.cpp tuners/pagmo_es.cpp tuners/restart_tuner.cpp tuners/evaluation_broker.cpp
           tuners/non_dominated_set.cpp tuners/hypervolume.cpp tuners/multi_objective_budget.cpp
           tuners/multi_objective_tuner.cpp tuners/multi_objective_registry.cpp tuners/pagmo_multi_objective.cpp
   DEPS auvtune_support Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt Ceres::ceres)

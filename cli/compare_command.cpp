@@ -51,6 +51,10 @@ const std::vector<std::string> kQuickTuners = {"pso", "random_search", "nlopt:GN
 const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh", "plots", "compare.md", "compare.json",
                                                   "problems"};
 
+// Runs of one family per worker process, their evaluations batched (experiments/compare_runner.hpp):
+// two groups of the batched rollout's 4 lanes.
+constexpr int kDefaultRunsPerWorker = 8;
+
 struct CompareOptions {
   std::string controllers = "all";
   std::string tuners;  // empty: the default list (or the quick list)
@@ -58,6 +62,7 @@ struct CompareOptions {
   std::string seeds;      // default 10 (quick: 3)
   std::string budget;     // default 5000 (quick: 300)
   std::string threads;    // default: hardware concurrency
+  std::string runs_per_worker;  // default kDefaultRunsPerWorker
   std::string horizon_s;  // default: the scenario's (quick: 5 s, unless --set gives the horizon)
   std::string out_dir;  // empty: a new runs/compare-<time>
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
@@ -68,6 +73,19 @@ struct CompareOptions {
   std::string reference;              // --reference FILE instead of suites/<suite>_reference.csv
   ScenarioOptions scenario;
 };
+
+int runs_per_worker_of(const CompareOptions& o, const CLI::App& cmd) {
+  return cmd.count("--runs-per-worker")
+             ? static_cast<int>(parse_integer("--runs-per-worker", o.runs_per_worker, 1, 64))
+             : kDefaultRunsPerWorker;
+}
+
+// How the runs were executed, for the report and wall/sessions.csv (no commas).
+std::string execution_text(int processes, int runs_per_worker) {
+  if (runs_per_worker == 1) return std::to_string(processes) + " worker process(es); one run each";
+  return std::to_string(processes) + " worker process(es); up to " + std::to_string(runs_per_worker) +
+         " runs of one family each with their evaluations batched";
+}
 
 // "a,b,c": every entry non-empty and given once; throws std::invalid_argument naming the
 // option and the entry.
@@ -199,7 +217,8 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (o.resume) check_tournament(c);  // a --resume with other settings: exit 2 before any run
   }
   ReportSetup setup;
-  setup.execution = std::to_string(threads) + " worker process(es), one run each";
+  const int runs_per_worker = runs_per_worker_of(o, cmd);
+  setup.execution = execution_text(threads, runs_per_worker);
   setup.threads = threads;
   setup.plots = !o.no_plots;
   setup.quiet = o.quiet;
@@ -220,7 +239,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
       std::cerr << "compare: " << c.problem << " instance " << c.instance << ": " << plan.size() << " runs, "
                 << pending.size() << " to run; f_ref "
                 << (c.f_ref ? format_double(*c.f_ref) : std::string("missing (targets from the best found)")) << "\n";
-    run_in_processes(c, pending, threads, o.quiet);
+    run_in_processes(c, pending, threads, o.quiet, runs_per_worker);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - problem_start).count();
     append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
     ReportSetup quiet_setup = setup;
@@ -335,8 +354,9 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (!o.report_only) executed = run_on_ranks(config, pending, mpi, quiet_rank);
     mpi.barrier();
   } else {
-    execution = std::to_string(threads) + " worker process(es), one run each";
-    if (!o.report_only) executed = run_in_processes(config, pending, threads, o.quiet);
+    const int runs_per_worker = runs_per_worker_of(o, cmd);
+    execution = execution_text(threads, runs_per_worker);
+    if (!o.report_only) executed = run_in_processes(config, pending, threads, o.quiet, runs_per_worker);
   }
   if (mpi.rank() != 0) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -374,6 +394,9 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--budget", opt->budget, "objective evaluations per run (default 5000; --quick 300)");
   cmd->add_option("--threads", opt->threads,
                   "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
+  cmd->add_option("--runs-per-worker", opt->runs_per_worker,
+                  "runs of one controller family per worker process, one thread each, their evaluations batched "
+                  "across SIMD lanes (default 8; 1: one run per process); changes the speed, never a result");
   cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5 unless --set gives it)");
   cmd->add_option("--out", opt->out_dir,
                   "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");

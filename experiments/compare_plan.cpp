@@ -277,7 +277,8 @@ void write_failed(const CompareConfig& config, const RunSpec& run, const std::st
   staged.commit();
 }
 
-bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint) {
+bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint,
+                 tuners::EvaluationBroker* broker) {
   if (!config.crash_run.empty() && config.crash_run == run.id()) std::abort();  // test hook
   try {
     if (!config.fail_run.empty() && config.fail_run == run.id())
@@ -292,7 +293,7 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     StagedDirectory staged(run_dir(config, run));
     TraceRecorder recorder(staged.path(), parameter_spec(request.family, request.scenario).dimension(),
                            /*best_so_far_csv=*/true, part_names(request.objective));
-    const tuners::Summary s = run_tuning(request, {}, &recorder);
+    const tuners::Summary s = run_tuning(request, {}, &recorder, broker);
     recorder.close();
     write_file_atomically(staged.path() / "summary.json",
                           summary_to_json(s, request, recorder.nonfinite_rollouts()).dump(2) + "\n");

@@ -116,8 +116,10 @@ void write_tournament(const CompareConfig& config);
 // Executes one run in this process and writes its directory (summary.json, trace.csv,
 // best_so_far.csv, or failed.json if it throws). Never throws for a failing run.
 // Returns true if the run succeeded. A non-empty `expected_fingerprint` (what the parent
-// planned) must equal the run's own, else the run fails.
-bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint = "");
+// planned) must equal the run's own, else the run fails. With a `broker`, the run's
+// evaluations are batched with those of the other runs of its group (same result).
+bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint = "",
+                 tuners::EvaluationBroker* broker = nullptr);
 
 // failed.json with `message`.
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message);

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <thread>
 #include <fcntl.h>
 #include <iterator>
 #include <sys/prctl.h>
@@ -44,10 +46,11 @@ RunSpec parse_run_id(const std::string& id) {
   return r;
 }
 
-nlohmann::json worker_job(const CompareConfig& config, const RunSpec& run) {
+nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs) {
   nlohmann::json j;
-  j["run"] = run.id();
-  j["fingerprint"] = fingerprint(run_key_of(config, run));
+  j["runs"] = nlohmann::json::array();
+  for (const RunSpec& run : runs)
+    j["runs"].push_back({{"run", run.id()}, {"fingerprint", fingerprint(run_key_of(config, run))}});
   j["out_dir"] = config.out_dir.string();
   j["budget"] = config.budget;
   j["scenario"] = scenario_assignments(config.scenario);
@@ -86,8 +89,44 @@ bool run_worker_job(std::istream& in) {
   }
   config.fail_run = j.value("fail_run", std::string());
   config.crash_run = j.value("crash_run", std::string());
-  const RunSpec run = parse_run_id(j.at("run").get<std::string>());
-  return execute_run(config, run, j.at("fingerprint").get<std::string>());
+  std::vector<RunSpec> runs;
+  std::vector<std::string> fingerprints;
+  for (const nlohmann::json& r : j.at("runs")) {
+    runs.push_back(parse_run_id(r.at("run").get<std::string>()));
+    fingerprints.push_back(r.at("fingerprint").get<std::string>());
+  }
+  if (runs.size() == 1) return execute_run(config, runs[0], fingerprints[0]);
+  // One thread per run, their evaluations batched together (execute_run never throws).
+  tuners::EvaluationBroker broker(static_cast<int>(runs.size()));
+  std::vector<char> ok(runs.size(), 0);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    threads.emplace_back([&, i] {
+      ok[i] = execute_run(config, runs[i], fingerprints[i], &broker) ? 1 : 0;
+      broker.leave();
+    });
+  for (std::thread& t : threads) t.join();
+  for (char k : ok)
+    if (!k) return false;
+  return true;
+}
+
+std::vector<std::vector<RunSpec>> group_runs(const std::vector<RunSpec>& pending, int runs_per_worker) {
+  if (runs_per_worker < 1)
+    throw std::invalid_argument("runs per worker must be >= 1, got " + std::to_string(runs_per_worker));
+  std::vector<std::vector<RunSpec>> groups;
+  std::map<std::string, std::size_t> open;  // family -> its group still filling
+  for (const RunSpec& run : pending) {
+    const std::string family = family_name(run.family);
+    const auto it = open.find(family);
+    if (it == open.end() || groups[it->second].size() >= static_cast<std::size_t>(runs_per_worker)) {
+      open[family] = groups.size();
+      groups.push_back({run});
+    } else {
+      groups[it->second].push_back(run);
+    }
+  }
+  return groups;
 }
 
 namespace {
@@ -137,7 +176,8 @@ void report_done(const CompareConfig& config, const RunSpec& run, int done, int 
 
 }  // namespace
 
-int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet) {
+int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet,
+                     int runs_per_worker) {
   const std::string argv0 = own_command_line().front();
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
@@ -148,19 +188,22 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
   sigaction(SIGTERM, &sa, &old_term);
   g_stop_signal = 0;
 
-  std::map<pid_t, size_t> active;
-  size_t next = 0;
+  std::deque<std::vector<RunSpec>> queue;
+  for (std::vector<RunSpec>& g : group_runs(pending, runs_per_worker)) queue.push_back(std::move(g));
+  std::map<pid_t, std::vector<RunSpec>> active;
   int done = 0, succeeded = 0;
   const pid_t parent = ::getpid();
-  while ((next < pending.size() || !active.empty()) && !g_stop_signal) {
-    while (next < pending.size() && static_cast<int>(active.size()) < processes && !g_stop_signal) {
+  while ((!queue.empty() || !active.empty()) && !g_stop_signal) {
+    while (!queue.empty() && static_cast<int>(active.size()) < processes && !g_stop_signal) {
+      std::vector<RunSpec> group = std::move(queue.front());
+      queue.pop_front();
       // The worker gets the resolved settings on its stdin (never re-reads the scenario
       // file): written into a pipe before the fork, so the write cannot block or SIGPIPE.
-      std::vector<std::string> args = {argv0, "compare", "--worker-run", pending[next].id()};
+      std::vector<std::string> args = {argv0, "compare", "--worker-run", group.front().id()};
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
-      const std::string job = worker_job(config, pending[next]).dump();
+      const std::string job = worker_job(config, group).dump();
       int fds[2];
       if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
       if (::fcntl(fds[1], F_GETPIPE_SZ) < static_cast<int>(job.size()) &&
@@ -185,7 +228,7 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
         ::_exit(127);
       }
       ::close(fds[0]);
-      active[pid] = next++;
+      active[pid] = std::move(group);
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
@@ -195,20 +238,28 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
     }
     const auto it = active.find(pid);
     if (it == active.end()) continue;
-    const RunSpec& run = pending[it->second];
+    const std::vector<RunSpec> group = std::move(it->second);
     active.erase(it);
     if (g_stop_signal) break;
-    const std::filesystem::path dir = run_dir(config, run);
-    StagedDirectory::remove_leftovers(dir);  // of a worker that died while writing
     const bool ok_exit = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!ok_exit && !std::filesystem::exists(dir / "summary.json") && !std::filesystem::exists(dir / "failed.json"))
-      write_failed(config, run, describe_status(status));
-    if (std::filesystem::exists(dir / "summary.json")) ++succeeded;
-    report_done(config, run, ++done, static_cast<int>(pending.size()), quiet);
+    for (const RunSpec& run : group) {
+      const std::filesystem::path dir = run_dir(config, run);
+      StagedDirectory::remove_leftovers(dir);  // of a worker that died while writing
+      const bool written = std::filesystem::exists(dir / "summary.json") || std::filesystem::exists(dir / "failed.json");
+      if (!ok_exit && !written && group.size() > 1) {
+        // A run of the group crashed the worker: the unfinished ones again, one per worker,
+        // so that only the crashing run is recorded as failed.
+        queue.push_front({run});
+        continue;
+      }
+      if (!ok_exit && !written) write_failed(config, run, describe_status(status));
+      if (std::filesystem::exists(dir / "summary.json")) ++succeeded;
+      report_done(config, run, ++done, static_cast<int>(pending.size()), quiet);
+    }
   }
   if (g_stop_signal) {
-    for (const auto& [pid, index] : active) ::kill(pid, SIGTERM);
-    for (const auto& [pid, index] : active) {
+    for (const auto& [pid, group] : active) ::kill(pid, SIGTERM);
+    for (const auto& [pid, group] : active) {
       int status;
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }

@@ -1,14 +1,18 @@
 // Draining the tournament's run queue (`auvtune compare`).
 //
-// On one machine: a pool of worker *processes*, one run per process, at most `processes`
-// at a time. Each worker is this binary re-executed (/proc/self/exe) as
-// `auvtune compare --worker-run <controller>/<tuner>/<seed>` with its job (worker_job: the
-// parent's resolved settings) on stdin; it executes that one run (execute_run) and exits. Processes rather than threads because NLopt's
-// random generator is process-global (tuners/nlopt_tuner.hpp serialises NLopt runs of one
-// process behind a mutex), and because a run that crashes (abort, segfault) then takes
-// only its own process down: the parent records it as failed (failed.json with the signal)
-// and carries on. Workers die with the parent (PR_SET_PDEATHSIG), so a killed compare
-// leaves no orphans; a run is either complete on disk or absent.
+// On one machine: a pool of worker *processes*, at most `processes` at a time. Each worker
+// is this binary re-executed (/proc/self/exe) as `auvtune compare --worker-run <first run>`
+// with its job (worker_job: the runs and the parent's resolved settings) on stdin; it
+// executes them and exits. A worker gets a group of up to `runs_per_worker` runs of one
+// controller family (group_runs), each run in its own thread, their evaluations packed
+// into shared SIMD batches by an evaluation broker (tuners/evaluation_broker.hpp): a
+// sequential tuner then runs at the batched rollout's speed, and every run's result is
+// the one it has alone, bit for bit (compare_test checks it). Processes rather than
+// threads for the pool because a run that crashes (abort, segfault) then takes only its
+// own process down: the parent records it as failed (failed.json with the signal) and
+// carries on; the unfinished runs of a crashed group are done again one per worker, so
+// only the run that crashes fails. Workers die with the parent (PR_SET_PDEATHSIG), so a
+// killed compare leaves no orphans; a run is either complete on disk or absent.
 //
 // Under MPI (built with AUVTUNE_HAVE_MPI and started by mpirun): every rank computes the
 // same pending list, rank r executes the pending runs i with i mod size == r in its own
@@ -16,6 +20,7 @@
 // its result), then all ranks meet at a barrier and rank 0 writes the tables.
 //
 // Every run uses one thread (threads = 1): its result does not depend on the schedule.
+// The wall time a run reports includes its waits for the batches of its group.
 #pragma once
 
 #include <istream>
@@ -33,13 +38,20 @@ RunSpec parse_run_id(const std::string& id);
 // What a worker process reads on its stdin: the run, its expected fingerprint and the
 // resolved settings (the scenario as scenario_assignments, so a worker never re-reads the
 // scenario file, and an edit of that file during a compare changes nothing).
-nlohmann::json worker_job(const CompareConfig& config, const RunSpec& run);
-// Executes the job read from `in`; returns true if the run succeeded.
+nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs);
+// Executes the job read from `in` (several runs: one thread each, one broker); returns
+// true if every run succeeded.
 bool run_worker_job(std::istream& in);
 
-// Runs `pending` in worker processes; returns how many succeeded. Throws
-// std::runtime_error("interrupted") after SIGINT/SIGTERM (children are stopped first).
-int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet);
+// `pending` in groups of at most `runs_per_worker` runs of one controller family (runs of
+// one family share the objective a broker needs), in the order of each group's first run.
+std::vector<std::vector<RunSpec>> group_runs(const std::vector<RunSpec>& pending, int runs_per_worker);
+
+// Runs `pending` in worker processes, `runs_per_worker` runs per worker (group_runs);
+// returns how many succeeded. Throws std::runtime_error("interrupted") after SIGINT/SIGTERM
+// (children are stopped first).
+int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pending, int processes, bool quiet,
+                     int runs_per_worker = 1);
 
 // MPI: whether this process was started by mpirun (and the binary has MPI support).
 bool mpi_launched();

@@ -107,7 +107,7 @@ std::optional<Eigen::VectorXd> start_point(const TuningRequest& r, const tuners:
 }  // namespace
 
 tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress,
-                           TraceRecorder* recorder) {
+                           TraceRecorder* recorder, tuners::EvaluationBroker* broker) {
   // Unknown tuner or option: invalid_argument before any work.
   tuners::check_tuner_options(request.tuner, request.tuner_options);
   const BoundedAuvObjective objective(request);
@@ -122,7 +122,9 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   run.x0 = start_point(request, objective);
   run.progress = std::move(progress);
   if (recorder) run.trace_output = recorder->output();
-  return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
+  if (!broker) return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
+  const tuners::BrokeredObjective brokered(objective, broker);
+  return tuners::run_tuner(request.tuner, brokered, run, request.tuner_options);
 }
 
 nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,

@@ -227,6 +227,29 @@ TEST_F(Compare, KilledHalfWayThenResumedGivesIdenticalTables) {
   expect_same_tables(*reference_, dir);
 }
 
+// The reference runs up to 8 runs of a family per worker with their evaluations batched
+// (the default); one run per worker must give the same runs, bit for bit.
+TEST_F(Compare, OneRunPerWorkerGivesTheSameRunsAsBatchedGroups) {
+  ASSERT_EQ(reference_exit_, 0);
+  const fs::path dir = fresh_dir("one_per_worker");
+  const CliRun r = run("compare" + kTiny + "--no-plots --runs-per-worker 1 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_tables(*reference_, dir);
+  int compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "runs")) {
+    if (e.path().filename() != "summary.json") continue;
+    const fs::path other = *reference_ / fs::relative(e.path(), dir);
+    const nlohmann::json a = nlohmann::json::parse(slurp(e.path())), b = nlohmann::json::parse(slurp(other));
+    for (const std::string key : {"best_theta", "best_cost", "validated", "evaluations_used", "fingerprint"})
+      EXPECT_EQ(a.at(key), b.at(key)) << e.path() << " " << key;
+    ++compared;
+  }
+  EXPECT_EQ(compared, kTinyRuns);
+  EXPECT_NE(slurp(dir / "wall/sessions.csv").find("one run each"), std::string::npos);
+  EXPECT_NE(slurp(*reference_ / "wall/sessions.csv").find("evaluations batched"), std::string::npos);
+  EXPECT_EQ(run("compare" + kTiny + "--runs-per-worker 0 --out " + fresh_dir("zero_per_worker").string()).exit_code, 2);
+}
+
 TEST(CompareFailures, AThrowingAndACrashingRunAreRecordedTheOthersFinishAndResumeRetriesThem) {
   const fs::path dir = fresh_dir("failures");
   const std::string base = "compare --quick --budget 30 --horizon 1 --seeds 2 --threads 2 --quiet --no-plots "

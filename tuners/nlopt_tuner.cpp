@@ -117,11 +117,6 @@ const std::vector<NloptAlgorithmInfo>& nlopt_algorithms() {
   return table;
 }
 
-std::mutex& nlopt_run_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 bool NloptOptions::IsValid(std::string* why) const {
   const NloptAlgorithmInfo* main = find_algorithm(algorithm);
   if (!main) {
@@ -215,7 +210,6 @@ Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
   double f = 0.0;
   std::string failure;
   {
-    std::lock_guard<std::mutex> lock(nlopt_run_mutex());
     nlopt::srand(static_cast<unsigned long>(run.seed));
     try {
       opt.optimize(x, f);

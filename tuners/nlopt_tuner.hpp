@@ -12,15 +12,14 @@
 //   function. They refuse (std::invalid_argument) an objective without a gradient.
 // - Exception barrier: the callback catches everything the objective throws, stores it,
 //   calls force_stop, and the exception is rethrown after optimize() returns.
-// - Seed: NLopt's random generator (used by CRS2, ISRES, ESCH, MLSL) is process-global,
-//   seeded by nlopt::srand. run_nlopt seeds it with TunerRunOptions::seed right before
-//   optimize() while holding a process-wide mutex (nlopt_run_mutex(), the one piece of
-//   global mutable state in tuners/) for the whole optimisation, so two NLopt runs in one
-//   process cannot interleave their random streams; concurrent NLopt runs are therefore
-//   serialised. Code outside tuners/ that uses NLopt's generator should take the mutex too.
+// - Seed: NLopt's random generator (used by CRS2, ISRES, ESCH, MLSL) is seeded by
+//   nlopt::srand right before optimize(). Debian's libnlopt keeps the generator's state in
+//   thread-local storage (its TLS segment holds the Mersenne-Twister state), so runs on
+//   different threads of one process — the runs of an evaluation broker's group — keep
+//   separate streams and need no lock; evaluation_broker_test checks concurrent CRS2 runs
+//   against the same runs made alone.
 #pragma once
 
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -65,8 +64,5 @@ struct NloptOptions {
 // algorithm on an objective without a gradient; rethrows the objective's exceptions.
 Summary run_nlopt(const Objective& objective, const TunerRunOptions& run,
                   const NloptOptions& options = {});
-
-// The mutex run_nlopt holds while NLopt's global generator is seeded and used.
-std::mutex& nlopt_run_mutex();
 
 }  // namespace auvtune::tuners

@@ -1,0 +1,109 @@
+// Packs the evaluations of concurrent tuning runs into shared batched calls.
+//
+// A sequential tuner (Nelder–Mead, BOBYQA, CMA-ES as pagmo runs it, ...) asks for one point
+// at a time, so on its own it runs at the speed of the scalar rollout. Several such runs on
+// one objective, each in its own thread, each blocked on its pending point, together have
+// enough points to fill the SIMD lanes of Objective::evaluate_batch. The broker collects
+// what the runs of a group ask for and evaluates it in one evaluate_batch_parts call.
+//
+// Exactness. Every value an objective returns from evaluate_batch must be bit-identical to
+// evaluate() of that point alone, whatever else is in the batch (objective.hpp; the AUV
+// objective's batched rollout guarantees it). So a run gets exactly the values it would get
+// alone: which points share a batch changes the speed, never a result.
+//
+// Dispatch. A batch goes out as soon as every client still in the group has a request
+// pending (the last one to ask evaluates the batch in its own thread), or when a waiting
+// client has waited `max_wait` without that happening (a client busy with something else —
+// its validation, writing its files, waiting on a lock — never stalls the others for
+// longer). A client that finishes calls leave().
+//
+// Precondition: every client submits to an objective that evaluates the same function (the
+// group's runs share controller family, scenario and objective; only bounds or the tuner
+// differ). A batch is evaluated with the objective of one of its requests.
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <vector>
+
+#include "tuners/objective.hpp"
+
+namespace auvtune::tuners {
+
+class EvaluationBroker {
+ public:
+  // `clients`: how many runs share the broker (each must call leave() once when done).
+  explicit EvaluationBroker(int clients, std::chrono::microseconds max_wait = std::chrono::microseconds(500));
+  EvaluationBroker(const EvaluationBroker&) = delete;
+  EvaluationBroker& operator=(const EvaluationBroker&) = delete;
+
+  // Evaluates `points` with `objective` (as objective.evaluate_batch_parts would) together
+  // with the pending requests of other clients; blocks until done. `parts` may be null.
+  // An exception of a point is rethrown to the client that asked for it, as its own
+  // objective would have thrown it.
+  void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
+                std::vector<std::vector<double>>* parts);
+
+  // The client is done: the others no longer wait for it.
+  void leave();
+
+  struct Statistics {
+    std::int64_t batches = 0;  // evaluate_batch_parts calls made
+    std::int64_t points = 0;   // points evaluated in them
+    std::int64_t timed_out = 0;  // batches sent because a client waited max_wait
+  };
+  Statistics statistics() const;
+
+ private:
+  struct Request {
+    const Objective* objective;
+    const std::vector<Eigen::VectorXd>* points;
+    std::vector<double>* values;
+    std::vector<std::vector<double>>* parts;
+    std::exception_ptr error;
+    bool taken = false, done = false;
+  };
+  static void run_batch(const std::vector<Request*>& batch);
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Request*> pending_;
+  int active_;
+  std::chrono::microseconds max_wait_;
+  Statistics statistics_;
+};
+
+// An objective whose point evaluations go through a broker; everything else (bounds,
+// names, gradients, validation) is the wrapped objective's own.
+class BrokeredObjective : public Objective {
+ public:
+  BrokeredObjective(const Objective& inner, EvaluationBroker* broker) : inner_(inner), broker_(broker) {}
+
+  int dimension() const override { return inner_.dimension(); }
+  Bounds bounds() const override { return inner_.bounds(); }
+  std::vector<std::string> names() const override { return inner_.names(); }
+  std::vector<std::string> part_names() const override { return inner_.part_names(); }
+  bool has_gradient() const override { return inner_.has_gradient(); }
+  double evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const override {
+    return inner_.evaluate_with_gradient(theta, gradient);
+  }
+  ValidatedCost validate(const Eigen::VectorXd& theta) const override { return inner_.validate(theta); }
+
+  double evaluate(const Eigen::VectorXd& theta) const override;
+  double evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const override;
+  // `threads` is the group's business: the broker evaluates on the calling thread.
+  void evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                      int threads) const override;
+  void evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                            std::vector<std::vector<double>>* parts, int threads) const override;
+
+ private:
+  const Objective& inner_;
+  EvaluationBroker* broker_;
+};
+
+}  // namespace auvtune::tuners
