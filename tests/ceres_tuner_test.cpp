@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
+#include "closed_loop/controller_family.hpp"
+#include "objectives/auv_objective.hpp"
 #include "tuners/analytic_objectives.hpp"
 
 namespace auvtune::tuners {
@@ -94,6 +98,56 @@ TEST(ceres_tuner, TrustRegionRevisitsNoPointForItsJacobian) {
   const Summary s = run_ceres(f, RunWith(100), Variant(CeresMethod::kTrustRegion, false));
   EXPECT_LE(s.evaluations_used, 4) << s.message;
   EXPECT_EQ(f.calls(), s.evaluations_used + 1);  // + validation
+}
+
+// Records the size of every batched call.
+class BatchSizes : public AnalyticObjective {
+ public:
+  BatchSizes() : AnalyticObjective(Kind::kSphere, Eigen::Vector3d(0.5, -1.0, 2.0), -5.0, 5.0, false) {}
+  void evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                      int threads) const override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      sizes_.push_back(static_cast<int>(population.size()));
+    }
+    Objective::evaluate_batch(population, values, threads);
+  }
+  std::vector<int> sizes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return sizes_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::vector<int> sizes_;
+};
+
+TEST(ceres_tuner, CentralDifferencesProbeEveryCoordinateInOneBatch) {
+  for (const CeresMethod method : {CeresMethod::kTrustRegion, CeresMethod::kLbfgs}) {
+    const BatchSizes f;
+    const Summary s = run_ceres(f, RunWith(200), Variant(method, true));
+    const std::vector<int> sizes = f.sizes();
+    ASSERT_FALSE(sizes.empty());
+    int batched = 0;
+    for (int k : sizes) {
+      EXPECT_LE(k, 6);  // at most 2 probes per coordinate
+      EXPECT_GE(k, 3);  // at least one per coordinate
+      batched += k;
+    }
+    // Every evaluation is either a probe of a batch or a single value of the method.
+    EXPECT_LT(batched, s.evaluations_used);
+    EXPECT_GT(batched, s.evaluations_used / 2);
+    EXPECT_LT(s.best_cost, 1e-6) << s.message;
+  }
+}
+
+TEST(ceres_tuner, BatchedProbesOfTheAuvObjectiveEqualItsScalarRollouts) {
+  Scenario scenario;
+  scenario.horizon_s = 0.5;
+  const AuvObjective objective(parse_family("smc"), scenario);
+  const Summary s = run_ceres(objective, RunWith(40), Variant(CeresMethod::kTrustRegion, true));
+  ASSERT_EQ(s.trace.size(), 40u);
+  for (const TraceRow& row : s.trace) EXPECT_EQ(row.value, objective.evaluate(row.theta));
 }
 
 // Sphere shifted down by 1: O < 0 near the optimum.

@@ -104,44 +104,51 @@ class BudgetedFunction {
     return g;
   }
 
-  // Bound-aware central differences of f around y (f(y) = cache_value_), in y-space.
+  // Bound-aware central differences of f around y (f(y) = cache_value_), in y-space. All
+  // probes go to the objective as one batch (in coordinate order, + before −), so a batched
+  // objective evaluates them in SIMD lanes and an evaluation broker packs them with other
+  // runs' points; the values, the trace and the budget are those of probing one by one.
   bool finite_difference_gradient(const double* y) const {
-    cache_gradient_.resize(n_);
-    std::vector<double> probe(y, y + n_);
-    auto f_at = [&](int i, double yi) -> std::optional<double> {
-      probe[static_cast<size_t>(i)] = yi;
-      std::optional<double> v = budget_->evaluate(theta(probe.data()));
-      probe[static_cast<size_t>(i)] = y[i];
-      return v;
+    cache_gradient_.setZero(n_);
+    struct Probe {
+      double plus, minus;
+      int plus_index = -1, minus_index = -1;  // into the batch; -1: f(y) is used
+    };
+    std::vector<Probe> plan(static_cast<size_t>(n_));
+    std::vector<Eigen::VectorXd> batch;
+    std::vector<double> point(y, y + n_);
+    auto add = [&](int i, double yi) {
+      point[static_cast<size_t>(i)] = yi;
+      batch.push_back(theta(point.data()));
+      point[static_cast<size_t>(i)] = y[i];
+      return static_cast<int>(batch.size()) - 1;
     };
     for (int i = 0; i < n_; ++i) {
-      if (hi_[i] == lo_[i]) {  // a fixed coordinate
-        cache_gradient_[i] = 0.0;
-        continue;
-      }
+      if (hi_[i] == lo_[i]) continue;  // a fixed coordinate: gradient 0
+      Probe& p = plan[static_cast<size_t>(i)];
       const bool boxed = map_ == Map::kUnitBox;
       const double h = relative_step_ * std::max(std::abs(y[i]), 1.0);
       const double lo = boxed ? 0.0 : -std::numeric_limits<double>::infinity();
       const double hi = boxed ? 1.0 : std::numeric_limits<double>::infinity();
-      double plus = y[i] + h, minus = y[i] - h;
-      const bool plus_ok = plus <= hi, minus_ok = minus >= lo;
+      p.plus = y[i] + h;
+      p.minus = y[i] - h;
+      const bool plus_ok = p.plus <= hi, minus_ok = p.minus >= lo;
       if (!plus_ok && !minus_ok) {  // the interval is narrower than 2h: use its ends
-        plus = hi;
-        minus = lo;
+        p.plus = hi;
+        p.minus = lo;
       }
-      std::optional<double> f_plus, f_minus;
-      if (plus_ok || !minus_ok) {
-        f_plus = f_at(i, plus);
-        if (!f_plus) return false;
-      }
-      if (minus_ok || !plus_ok) {
-        f_minus = f_at(i, minus);
-        if (!f_minus) return false;
-      }
-      const double f_hi = f_plus ? *f_plus : cache_value_;
-      const double f_lo = f_minus ? *f_minus : cache_value_;
-      const double y_hi = f_plus ? plus : y[i];
-      const double y_lo = f_minus ? minus : y[i];
+      if (plus_ok || !minus_ok) p.plus_index = add(i, p.plus);
+      if (minus_ok || !plus_ok) p.minus_index = add(i, p.minus);
+    }
+    std::vector<double> values;
+    if (budget_->evaluate_batch(batch, &values) < static_cast<int>(batch.size())) return false;
+    for (int i = 0; i < n_; ++i) {
+      if (hi_[i] == lo_[i]) continue;
+      const Probe& p = plan[static_cast<size_t>(i)];
+      const double f_hi = p.plus_index >= 0 ? values[static_cast<size_t>(p.plus_index)] : cache_value_;
+      const double f_lo = p.minus_index >= 0 ? values[static_cast<size_t>(p.minus_index)] : cache_value_;
+      const double y_hi = p.plus_index >= 0 ? p.plus : y[i];
+      const double y_lo = p.minus_index >= 0 ? p.minus : y[i];
       cache_gradient_[i] = (f_hi - f_lo) / (y_hi - y_lo);
     }
     return true;
