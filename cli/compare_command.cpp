@@ -106,6 +106,32 @@ std::vector<std::string> parse_list(const std::string& option, const std::string
   return out;
 }
 
+// --instance: "K", "K-L" or "a,b,c" (each >= 1, given once, at most 1000 of them);
+// throws std::invalid_argument naming the text.
+std::vector<int> parse_instances(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& item : parse_list("--instance", text)) {
+    const auto dash = item.find('-', 1);
+    if (dash == std::string::npos) {
+      out.push_back(static_cast<int>(parse_integer("--instance", item, 1, 1000000)));
+      continue;
+    }
+    const int lo = static_cast<int>(parse_integer("--instance", item.substr(0, dash), 1, 1000000));
+    const int hi = static_cast<int>(parse_integer("--instance", item.substr(dash + 1), 1, 1000000));
+    if (lo > hi) throw std::invalid_argument("--instance '" + item + "': the range's first instance is above its last");
+    if (hi - lo >= 1000) throw std::invalid_argument("--instance '" + item + "': more than 1000 instances");
+    for (int k = lo; k <= hi; ++k) out.push_back(k);
+  }
+  std::vector<int> sorted = out;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] == sorted[i - 1])
+      throw std::invalid_argument("--instance '" + text + "': instance " + std::to_string(sorted[i]) + " is given twice");
+  if (out.size() > 1000) throw std::invalid_argument("--instance '" + text + "': more than 1000 instances");
+  return out;
+}
+
+
 // Whether an override "key=value" sets the horizon (an unknown key is reported later by
 // load_scenario, with its context).
 bool sets_horizon(const std::string& assignment) {
@@ -163,7 +189,8 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
       throw std::invalid_argument(std::string(other) + " does not go with " + (o.suite.empty() ? "--problem" : "--suite") +
                                   " (the problems give the controllers and scenarios)");
   if (mpi_launched()) throw std::invalid_argument("--suite/--problem run in worker processes, not under MPI");
-  const int instance = cmd.count("--instance") ? static_cast<int>(parse_integer("--instance", o.instance, 1)) : 1;
+  const std::vector<int> instances = cmd.count("--instance") ? parse_instances(o.instance) : std::vector<int>{1};
+  const std::string instance_text = cmd.count("--instance") ? o.instance : "1";
   CompareOptions base_options = o;
   base_options.controllers = "smc";
   const CompareConfig base = make_config(base_options, cmd);
@@ -176,10 +203,11 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
   const int threads = cmd.count("--threads") ? static_cast<int>(parse_integer("--threads", o.threads, 1, 1024))
                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   SuiteTournament suite;
-  suite.label = o.suite.empty() ? "problem " + o.problem + " (instance " + std::to_string(instance) + ")"
-                                : "suite " + o.suite + " (instance " + std::to_string(instance) + ")";
+  const std::string which = (instances.size() == 1 ? " (instance " : " (instances ") + instance_text + ")";
+  suite.label = o.suite.empty() ? "problem " + o.problem + which : "suite " + o.suite + which;
   suite.out_dir = o.out_dir.empty() ? std::filesystem::path() : std::filesystem::path(o.out_dir);
-  for (const std::string& id : ids) {  // every problem resolved (bad input: exit 2) before any work
+  for (const std::string& id : ids)  // every problem resolved (bad input: exit 2) before any work
+  for (const int instance : instances) {
     const Problem p = make_problem(id, instance, base.overrides);
     CompareConfig c = base;
     c.controllers = {p.family};
@@ -416,7 +444,9 @@ void add_compare_command(CLI::App& app) {
                   "the tournament over every problem of this suite (`auvtune problems`), targets from its committed "
                   "reference values; replaces --controllers/--scenario");
   cmd->add_option("--problem", opt->problem, "the tournament on one suite problem <suite>/<controller>");
-  cmd->add_option("--instance", opt->instance, "instance of the --suite/--problem problems (default 1)");
+  cmd->add_option("--instance", opt->instance,
+                  "instance(s) of the --suite/--problem problems: K, K-L or a list (default 1); the suite report "
+                  "aggregates over every (problem, instance)");
   cmd->add_option("--reference", opt->reference,
                   "reference values f_ref (CSV as suites/<suite>_reference.csv) instead of the suite's committed ones");
   cmd->add_option("--worker-run", opt->worker_run)->group("");  // internal: one run in a worker process

@@ -184,5 +184,29 @@ TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromR
   std::filesystem::remove(ref);
 }
 
+// `--instance 1-2,4`: one tournament per instance, all in the one report; bad lists: exit 2.
+TEST(SuiteCompare, SeveralInstancesAreTournamentsOfTheirOwnInOneReport) {
+  const std::filesystem::path dir = scratch("instances");
+  const std::string base = "compare --problem realistic/smc --seeds 1 --budget 6 --horizon 0.5 --tuners random_search "
+                           "--threads 2 --quiet --no-plots ";
+  CliRun r = run(base + "--instance 1-2,4 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read(dir / "compare.md");
+  for (const int k : {1, 2, 4}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "problems" / "realistic_smc" / ("instance-" + std::to_string(k)) /
+                                        "runs" / "smc" / "random_search" / "seed-1" / "summary.json"))
+        << k;
+    EXPECT_NE(md.find("### realistic/smc, instance " + std::to_string(k)), std::string::npos) << k;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "problems" / "realistic_smc" / "instance-3"));
+  EXPECT_NE(md.find("instances 1-2,4"), std::string::npos) << md.substr(0, 400);
+  for (const std::string bad : {"3-1", "1,1", "0", "1-x", "2,1-3"}) {
+    r = run(base + "--instance " + bad + " --out " + scratch("bad_instances").string());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--instance"), std::string::npos) << bad << ": " << r.output;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace auvtune
