@@ -278,7 +278,7 @@ void write_failed(const CompareConfig& config, const RunSpec& run, const std::st
 }
 
 bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint,
-                 tuners::EvaluationBroker* broker) {
+                 tuners::EvaluationBroker::Member* broker) {
   if (!config.crash_run.empty() && config.crash_run == run.id()) std::abort();  // test hook
   try {
     if (!config.fail_run.empty() && config.fail_run == run.id())

@@ -119,7 +119,7 @@ void write_tournament(const CompareConfig& config);
 // planned) must equal the run's own, else the run fails. With a `broker`, the run's
 // evaluations are batched with those of the other runs of its group (same result).
 bool execute_run(const CompareConfig& config, const RunSpec& run, const std::string& expected_fingerprint = "",
-                 tuners::EvaluationBroker* broker = nullptr);
+                 tuners::EvaluationBroker::Member* broker = nullptr);
 
 // failed.json with `message`.
 void write_failed(const CompareConfig& config, const RunSpec& run, const std::string& message);

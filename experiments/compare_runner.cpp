@@ -46,7 +46,7 @@ RunSpec parse_run_id(const std::string& id) {
   return r;
 }
 
-nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs) {
+nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs, bool quiet) {
   nlohmann::json j;
   j["runs"] = nlohmann::json::array();
   for (const RunSpec& run : runs)
@@ -66,6 +66,7 @@ nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec
   j["objective"]["scenario_set"] = set;
   j["fail_run"] = config.fail_run;
   j["crash_run"] = config.crash_run;
+  j["quiet"] = quiet;
   return j;
 }
 
@@ -102,10 +103,17 @@ bool run_worker_job(std::istream& in) {
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < runs.size(); ++i)
     threads.emplace_back([&, i] {
-      ok[i] = execute_run(config, runs[i], fingerprints[i], &broker) ? 1 : 0;
-      broker.leave();
+      tuners::EvaluationBroker::Member member(&broker);  // leaves the group when the run is done
+      ok[i] = execute_run(config, runs[i], fingerprints[i], &member) ? 1 : 0;
     });
   for (std::thread& t : threads) t.join();
+  if (!j.value("quiet", true)) {
+    const tuners::EvaluationBroker::Statistics st = broker.statistics();
+    std::fprintf(stderr, "compare: worker of %zu runs from %s: %lld points in %lld batches (%.1f per batch), %lld sent after a wait\n",
+                 runs.size(), runs.front().id().c_str(), static_cast<long long>(st.points),
+                 static_cast<long long>(st.batches), st.batches ? static_cast<double>(st.points) / st.batches : 0.0,
+                 static_cast<long long>(st.timed_out));
+  }
   for (char k : ok)
     if (!k) return false;
   return true;
@@ -203,7 +211,7 @@ int run_in_processes(const CompareConfig& config, const std::vector<RunSpec>& pe
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
-      const std::string job = worker_job(config, group).dump();
+      const std::string job = worker_job(config, group, quiet).dump();
       int fds[2];
       if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
       if (::fcntl(fds[1], F_GETPIPE_SZ) < static_cast<int>(job.size()) &&

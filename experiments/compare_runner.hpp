@@ -38,7 +38,8 @@ RunSpec parse_run_id(const std::string& id);
 // What a worker process reads on its stdin: the run, its expected fingerprint and the
 // resolved settings (the scenario as scenario_assignments, so a worker never re-reads the
 // scenario file, and an edit of that file during a compare changes nothing).
-nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs);
+// `quiet`: the worker prints nothing (else one line on how its runs' points were batched).
+nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec>& runs, bool quiet = true);
 // Executes the job read from `in` (several runs: one thread each, one broker); returns
 // true if every run succeeded.
 bool run_worker_job(std::istream& in);

@@ -107,7 +107,7 @@ std::optional<Eigen::VectorXd> start_point(const TuningRequest& r, const tuners:
 }  // namespace
 
 tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress,
-                           TraceRecorder* recorder, tuners::EvaluationBroker* broker) {
+                           TraceRecorder* recorder, tuners::EvaluationBroker::Member* broker) {
   // Unknown tuner or option: invalid_argument before any work.
   tuners::check_tuner_options(request.tuner, request.tuner_options);
   const BoundedAuvObjective objective(request);
@@ -124,7 +124,9 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   if (recorder) run.trace_output = recorder->output();
   if (!broker) return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
   const tuners::BrokeredObjective brokered(objective, broker);
-  return tuners::run_tuner(request.tuner, brokered, run, request.tuner_options);
+  tuners::Summary summary = tuners::run_tuner(request.tuner, brokered, run, request.tuner_options);
+  broker->pause();  // what follows (writing the run's files) is not the group's business
+  return summary;
 }
 
 nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,

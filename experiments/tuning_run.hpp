@@ -52,10 +52,10 @@ BoundOverride parse_bound_override(const std::string& text);
 // lo > hi, unknown parameter name, an x0 of the wrong length or outside the bounds, an x0
 // for a tuner that does not start from a point).
 // With a `recorder`, the trace goes to it row by row and Summary::trace stays empty.
-// With a `broker`, the run's evaluations are batched with those of the other runs of the
-// broker's group (tuners/evaluation_broker.hpp): the same result, bit for bit.
+// Through a `broker` member, the run's evaluations are batched with those of the other runs
+// of the broker's group (tuners/evaluation_broker.hpp): the same result, bit for bit.
 tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallback progress = {},
-                           TraceRecorder* recorder = nullptr, tuners::EvaluationBroker* broker = nullptr);
+                           TraceRecorder* recorder = nullptr, tuners::EvaluationBroker::Member* broker = nullptr);
 
 // `nonfinite_rollouts`: counted by the run's TraceRecorder; without it, from summary.trace.
 nlohmann::json summary_to_json(const tuners::Summary& summary, const TuningRequest& request,

@@ -1,7 +1,8 @@
-// The evaluation broker: concurrent clients get exactly the values they get alone, their
-// points share batches, an exception reaches only the client whose point threw, clients
-// that leave or are busy elsewhere stall no one; tuning runs made through one broker (the
-// runs of a compare worker) equal the same runs made alone, on the AUV objective too.
+// The evaluation broker: concurrent members get exactly the values they get alone, their
+// points share batches, an exception reaches only the member whose point threw, members
+// that leave or pause stall no one, one that never asks delays the others by max_wait;
+// tuning runs made through one broker (the runs of a compare worker) equal the same runs
+// made alone, on the AUV objective too.
 #include "tuners/evaluation_broker.hpp"
 
 #include <gtest/gtest.h>
@@ -61,9 +62,9 @@ TEST(EvaluationBroker, ConcurrentClientsGetTheirOwnValuesInSharedBatches) {
   std::vector<std::thread> threads;
   for (int c = 0; c < kClients; ++c)
     threads.emplace_back([&, c] {
-      const BrokeredObjective mine(f, &broker);
+      EvaluationBroker::Member member(&broker);
+      const BrokeredObjective mine(f, &member);
       for (int k = 0; k < kEach; ++k) got[c].push_back(mine.evaluate(point(c, k)));
-      broker.leave();
     });
   for (std::thread& t : threads) t.join();
   for (int c = 0; c < kClients; ++c)
@@ -77,7 +78,7 @@ TEST(EvaluationBroker, ConcurrentClientsGetTheirOwnValuesInSharedBatches) {
   EXPECT_EQ(s.timed_out, 0);
 }
 
-TEST(EvaluationBroker, ClientsThatLeaveEarlyOrAskForWholeBatchesStallNoOne) {
+TEST(EvaluationBroker, MembersThatLeaveEarlyPauseOrAskForWholeBatchesStallNoOne) {
   const CountingObjective f;
   constexpr int kClients = 4;
   EvaluationBroker broker(kClients, microseconds(10'000'000));
@@ -85,8 +86,13 @@ TEST(EvaluationBroker, ClientsThatLeaveEarlyOrAskForWholeBatchesStallNoOne) {
   std::vector<std::thread> threads;
   for (int c = 0; c < kClients; ++c)
     threads.emplace_back([&, c] {
-      const BrokeredObjective mine(f, &broker);
-      for (int k = 0; k < 5 * (c + 1); ++k) {  // clients finish one after another
+      EvaluationBroker::Member member(&broker);
+      const BrokeredObjective mine(f, &member);
+      for (int k = 0; k < 5 * (c + 1); ++k) {  // members finish one after another
+        if (c == 1 && k == 3) {  // validation outside the broker: the others go on without it
+          member.pause();
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
         if (c == 2) {  // a population tuner: whole batches
           std::vector<Eigen::VectorXd> population = {point(c, k), point(c, k + 100), point(c, k + 200)};
           std::vector<double> values;
@@ -97,7 +103,6 @@ TEST(EvaluationBroker, ClientsThatLeaveEarlyOrAskForWholeBatchesStallNoOne) {
           got[c].push_back(mine.evaluate(point(c, k)));
         }
       }
-      broker.leave();
     });
   for (std::thread& t : threads) t.join();
   for (int c = 0; c < kClients; ++c) {
@@ -113,22 +118,23 @@ TEST(EvaluationBroker, ClientsThatLeaveEarlyOrAskForWholeBatchesStallNoOne) {
   EXPECT_EQ(broker.statistics().timed_out, 0);
 }
 
-TEST(EvaluationBroker, AClientBusyElsewhereDelaysTheOthersByAtMostTheWait) {
+TEST(EvaluationBroker, AMemberThatNeverAsksDelaysTheOthersByAtMostTheWait) {
   const CountingObjective f;
   EvaluationBroker broker(2, microseconds(200));
   std::atomic<bool> release{false};
-  std::thread idle([&] {  // joined the group, never asks: the other one must still progress
+  std::thread idle([&] {  // in the group, never asks, never pauses: the other one must still progress
+    EvaluationBroker::Member member(&broker);
     while (!release.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    broker.leave();
   });
-  const BrokeredObjective mine(f, &broker);
+  EvaluationBroker::Member member(&broker);
+  const BrokeredObjective mine(f, &member);
   for (int k = 0; k < 20; ++k) EXPECT_EQ(mine.evaluate(point(0, k)), f.evaluate(point(0, k)));
   release = true;
   idle.join();
   EXPECT_EQ(broker.statistics().timed_out, 20);
 }
 
-TEST(EvaluationBroker, AnExceptionReachesOnlyTheClientWhosePointThrew) {
+TEST(EvaluationBroker, AnExceptionReachesOnlyTheMemberWhosePointThrew) {
   const CountingObjective f(/*poison=*/-1.0 + 0.01 * 1);  // point(1, 0)
   EvaluationBroker broker(3, microseconds(10'000'000));
   std::vector<std::string> outcome(3);
@@ -136,14 +142,14 @@ TEST(EvaluationBroker, AnExceptionReachesOnlyTheClientWhosePointThrew) {
   std::vector<std::thread> threads;
   for (int c = 0; c < 3; ++c)
     threads.emplace_back([&, c] {
-      const BrokeredObjective mine(f, &broker);
+      EvaluationBroker::Member member(&broker);
+      const BrokeredObjective mine(f, &member);
       try {
         value[c] = mine.evaluate(point(c, 0));
         outcome[c] = "value";
       } catch (const std::runtime_error& e) {
         outcome[c] = e.what();
       }
-      broker.leave();
     });
   for (std::thread& t : threads) t.join();
   EXPECT_EQ(outcome[0], "value");
@@ -153,7 +159,7 @@ TEST(EvaluationBroker, AnExceptionReachesOnlyTheClientWhosePointThrew) {
   EXPECT_EQ(value[2], f.evaluate(point(2, 0)));
 }
 
-TEST(EvaluationBroker, RefusesAGroupOfNoClients) {
+TEST(EvaluationBroker, RefusesAGroupOfNoMembers) {
   EXPECT_THROW(EvaluationBroker(0), std::invalid_argument);
 }
 
@@ -168,13 +174,14 @@ void ExpectBrokeredRunsEqualLoneRuns(const Objective& objective, const std::vect
   };
   std::vector<Summary> alone, grouped(tuners.size());
   for (std::size_t i = 0; i < tuners.size(); ++i) alone.push_back(run_tuner(tuners[i], objective, options(i + 1)));
-  EvaluationBroker broker(static_cast<int>(tuners.size()));
+  // A long safety net: a batch goes out only when every member that is not paused asks.
+  EvaluationBroker broker(static_cast<int>(tuners.size()), microseconds(10'000'000));
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < tuners.size(); ++i)
     threads.emplace_back([&, i] {
-      const BrokeredObjective brokered(objective, &broker);
+      EvaluationBroker::Member member(&broker);
+      const BrokeredObjective brokered(objective, &member);
       grouped[i] = run_tuner(tuners[i], brokered, options(i + 1));
-      broker.leave();
     });
   for (std::thread& t : threads) t.join();
   for (std::size_t i = 0; i < tuners.size(); ++i) {
@@ -189,6 +196,7 @@ void ExpectBrokeredRunsEqualLoneRuns(const Objective& objective, const std::vect
     EXPECT_EQ(a.validated.values, g.validated.values) << tuners[i];
   }
   EXPECT_LT(broker.statistics().batches, broker.statistics().points) << "no two points ever shared a batch";
+  EXPECT_EQ(broker.statistics().timed_out, 0) << "a member was waited for while it worked outside the broker";
 }
 
 TEST(EvaluationBroker, TuningRunsThroughOneBrokerEqualTheSameRunsAlone) {

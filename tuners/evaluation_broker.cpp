@@ -4,9 +4,24 @@
 
 namespace auvtune::tuners {
 
-EvaluationBroker::EvaluationBroker(int clients, std::chrono::microseconds max_wait)
-    : active_(clients), max_wait_(max_wait) {
-  if (clients < 1) throw std::invalid_argument("EvaluationBroker: clients must be >= 1, got " + std::to_string(clients));
+EvaluationBroker::EvaluationBroker(int members, std::chrono::microseconds max_wait)
+    : active_(members), max_wait_(max_wait) {
+  if (members < 1) throw std::invalid_argument("EvaluationBroker: members must be >= 1, got " + std::to_string(members));
+}
+
+void EvaluationBroker::Member::evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
+                                        std::vector<double>* values, std::vector<std::vector<double>>* parts) {
+  if (!active_) {
+    broker_->change_active(+1);
+    active_ = true;
+  }
+  broker_->evaluate(objective, points, values, parts);
+}
+
+void EvaluationBroker::Member::pause() {
+  if (!active_) return;
+  active_ = false;
+  broker_->change_active(-1);
 }
 
 void EvaluationBroker::evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
@@ -47,10 +62,10 @@ void EvaluationBroker::evaluate(const Objective& objective, const std::vector<Ei
   if (request.error) std::rethrow_exception(request.error);
 }
 
-void EvaluationBroker::leave() {
+void EvaluationBroker::change_active(int delta) {
   std::lock_guard<std::mutex> lock(mutex_);
-  --active_;
-  changed_.notify_all();  // a waiter may now be the last one the batch waited for
+  active_ += delta;
+  changed_.notify_all();  // after a pause, a waiter may now be the last one a batch waited for
 }
 
 EvaluationBroker::Statistics EvaluationBroker::statistics() const {
@@ -99,7 +114,7 @@ void EvaluationBroker::run_batch(const std::vector<Request*>& batch) {
 double BrokeredObjective::evaluate(const Eigen::VectorXd& theta) const {
   const std::vector<Eigen::VectorXd> points{theta};
   std::vector<double> values;
-  broker_->evaluate(inner_, points, &values, nullptr);
+  member_->evaluate(inner_, points, &values, nullptr);
   return values.at(0);
 }
 
@@ -107,20 +122,20 @@ double BrokeredObjective::evaluate_parts(const Eigen::VectorXd& theta, std::vect
   const std::vector<Eigen::VectorXd> points{theta};
   std::vector<double> values;
   std::vector<std::vector<double>> all_parts;
-  broker_->evaluate(inner_, points, &values, &all_parts);
+  member_->evaluate(inner_, points, &values, &all_parts);
   *parts = all_parts.at(0);
   return values.at(0);
 }
 
 void BrokeredObjective::evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                                        int /*threads*/) const {
-  broker_->evaluate(inner_, population, values, nullptr);
+  member_->evaluate(inner_, population, values, nullptr);
 }
 
 void BrokeredObjective::evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population,
                                              std::vector<double>* values, std::vector<std::vector<double>>* parts,
                                              int /*threads*/) const {
-  broker_->evaluate(inner_, population, values, parts);
+  member_->evaluate(inner_, population, values, parts);
 }
 
 }  // namespace auvtune::tuners

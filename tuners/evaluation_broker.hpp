@@ -11,11 +11,12 @@
 // objective's batched rollout guarantees it). So a run gets exactly the values it would get
 // alone: which points share a batch changes the speed, never a result.
 //
-// Dispatch. A batch goes out as soon as every client still in the group has a request
-// pending (the last one to ask evaluates the batch in its own thread), or when a waiting
-// client has waited `max_wait` without that happening (a client busy with something else —
-// its validation, writing its files, waiting on a lock — never stalls the others for
-// longer). A client that finishes calls leave().
+// Dispatch. A batch goes out as soon as every member of the group that is not paused has a
+// request pending (the last one to ask evaluates the batch in its own thread). A member
+// pauses while it works outside the broker for a while — validating its result, a gradient
+// evaluation, writing its files — and is active again at its next request; a member whose
+// thread ends leaves for good. As a safety net, a waiting member that has waited
+// `max_wait` sends what is pending without the others.
 //
 // Precondition: every client submits to an objective that evaluates the same function (the
 // group's runs share controller family, scenario and objective; only bounds or the tuner
@@ -36,25 +37,39 @@ namespace auvtune::tuners {
 
 class EvaluationBroker {
  public:
-  // `clients`: how many runs share the broker (each must call leave() once when done).
-  explicit EvaluationBroker(int clients, std::chrono::microseconds max_wait = std::chrono::microseconds(500));
+  // `members`: how many threads share the broker, each through one Member.
+  explicit EvaluationBroker(int members, std::chrono::microseconds max_wait = std::chrono::milliseconds(50));
   EvaluationBroker(const EvaluationBroker&) = delete;
   EvaluationBroker& operator=(const EvaluationBroker&) = delete;
 
-  // Evaluates `points` with `objective` (as objective.evaluate_batch_parts would) together
-  // with the pending requests of other clients; blocks until done. `parts` may be null.
-  // An exception of a point is rethrown to the client that asked for it, as its own
-  // objective would have thrown it.
-  void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
-                std::vector<std::vector<double>>* parts);
+  // One run's seat in the group, used by that run's thread only. Active from the start
+  // (the group's first batch waits for every member); leaves when destroyed.
+  class Member {
+   public:
+    explicit Member(EvaluationBroker* broker) : broker_(broker) {}
+    ~Member() { pause(); }
+    Member(const Member&) = delete;
+    Member& operator=(const Member&) = delete;
 
-  // The client is done: the others no longer wait for it.
-  void leave();
+    // Evaluates `points` with `objective` (as objective.evaluate_batch_parts would) together
+    // with the pending requests of the other members; blocks until done. `parts` may be
+    // null. An exception of a point is rethrown to the member that asked for it, as its own
+    // objective would have thrown it. Makes a paused member active again.
+    void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
+                  std::vector<std::vector<double>>* parts);
+    // Work outside the broker follows: the others do not wait for this member until its
+    // next evaluate().
+    void pause();
+
+   private:
+    EvaluationBroker* broker_;
+    bool active_ = true;
+  };
 
   struct Statistics {
-    std::int64_t batches = 0;  // evaluate_batch_parts calls made
-    std::int64_t points = 0;   // points evaluated in them
-    std::int64_t timed_out = 0;  // batches sent because a client waited max_wait
+    std::int64_t batches = 0;    // evaluate_batch_parts calls made
+    std::int64_t points = 0;     // points evaluated in them
+    std::int64_t timed_out = 0;  // batches sent because a member waited max_wait
   };
   Statistics statistics() const;
 
@@ -67,6 +82,9 @@ class EvaluationBroker {
     std::exception_ptr error;
     bool taken = false, done = false;
   };
+  void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
+                std::vector<std::vector<double>>* parts);
+  void change_active(int delta);
   static void run_batch(const std::vector<Request*>& batch);
 
   mutable std::mutex mutex_;
@@ -77,11 +95,12 @@ class EvaluationBroker {
   Statistics statistics_;
 };
 
-// An objective whose point evaluations go through a broker; everything else (bounds,
-// names, gradients, validation) is the wrapped objective's own.
+// An objective whose point evaluations go through a broker member; everything else
+// (bounds, names) is the wrapped objective's own, and what runs outside the broker
+// (gradients, validation) pauses the member first.
 class BrokeredObjective : public Objective {
  public:
-  BrokeredObjective(const Objective& inner, EvaluationBroker* broker) : inner_(inner), broker_(broker) {}
+  BrokeredObjective(const Objective& inner, EvaluationBroker::Member* member) : inner_(inner), member_(member) {}
 
   int dimension() const override { return inner_.dimension(); }
   Bounds bounds() const override { return inner_.bounds(); }
@@ -89,9 +108,13 @@ class BrokeredObjective : public Objective {
   std::vector<std::string> part_names() const override { return inner_.part_names(); }
   bool has_gradient() const override { return inner_.has_gradient(); }
   double evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const override {
+    member_->pause();
     return inner_.evaluate_with_gradient(theta, gradient);
   }
-  ValidatedCost validate(const Eigen::VectorXd& theta) const override { return inner_.validate(theta); }
+  ValidatedCost validate(const Eigen::VectorXd& theta) const override {
+    member_->pause();
+    return inner_.validate(theta);
+  }
 
   double evaluate(const Eigen::VectorXd& theta) const override;
   double evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const override;
@@ -103,7 +126,7 @@ class BrokeredObjective : public Objective {
 
  private:
   const Objective& inner_;
-  EvaluationBroker* broker_;
+  EvaluationBroker::Member* member_;
 };
 
 }  // namespace auvtune::tuners
