@@ -653,7 +653,8 @@ void write_summary_markdown(std::ostream& md, const std::vector<TunerData>& tune
         "states of docs/indices.md at that θ, ± its standard deviation (the spread; median over runs). "
         "Targets (success = runs reaching it / runs; evals = median evaluations to reach it over the "
         "successful runs; ERT and wall seconds to each target are in the CSVs; wall s = median wall seconds of "
-        "a run, single-threaded, on a shared machine):";
+        "a run, single-threaded, on a shared machine; a run made in a worker's group of runs whose evaluations "
+        "were batched together waits for its group, so its wall time is the group's, not its own cost):";
   for (const Target& g : targets) md << " `" << g.name << "` = " << g.label << " = " << fmt(g.value, 6) << ";";
   md << "\n\n";
 }
@@ -933,7 +934,8 @@ void write_setup_markdown(std::ostream& md, const CompareConfig& config, const R
      << " of " << planned << ".\n- Execution: " << setup.execution << ".\n";
   md << "- Wall time: " << fmt(sessions.elapsed_s, 5) << " s over " << sessions.list.size()
      << " session(s) (`wall/sessions.csv`); the runs themselves took " << fmt(run_wall, 5)
-     << " s summed over runs (single-threaded each).\n";
+     << " s summed over runs (single-threaded each; runs made in a batched group overlap, so the sum counts "
+        "their shared time once per run).\n";
   if (!sessions.list.empty()) {
     md << "\n| session started (UTC) | elapsed s | runs executed | execution |\n|---|---|---|---|\n";
     for (const Session& s : sessions.list)
