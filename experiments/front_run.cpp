@@ -8,6 +8,7 @@
 #include "experiments/parameters_io.hpp"
 #include "experiments/run_store.hpp"
 #include "objectives/auv_multi_objective.hpp"
+#include "objectives/auv_objective.hpp"
 #include "support/atomic_file.hpp"
 #include "support/csv.hpp"
 #include "support/data_dir.hpp"
@@ -202,6 +203,12 @@ FrontResult run_front(const FrontRequest& r, const std::filesystem::path& dir,
     p.values = fresh;
     ++result.resimulated;
   }
+  // The ITAE sum of every front point validated: a point on the chattering band of one
+  // rollout (found low, validated high) is not a trade-off anyone can use.
+  ObjectiveSpec itae;
+  itae.scenario_set = r.scenario_set;
+  const AuvObjective itae_objective(r.family, r.scenario, {}, itae);
+  for (const tuners::FrontPoint& p : result.summary.front) result.itae_validated.push_back(itae_objective.validate(p.theta));
   std::vector<Eigen::VectorXd> mark_values;
   for (FrontMark& m : result.marks) {
     mark_values.push_back(m.values);
@@ -216,11 +223,15 @@ FrontResult run_front(const FrontRequest& r, const std::filesystem::path& dir,
   std::vector<std::string> header = {"eval"};
   header.insert(header.end(), columns.begin(), columns.end());
   header.insert(header.end(), names.begin(), names.end());
+  header.insert(header.end(), {"itae_validated_mean", "itae_validated_stddev"});
   CsvWriter front(header);
-  for (const tuners::FrontPoint& p : result.summary.front) {
+  for (std::size_t k = 0; k < result.summary.front.size(); ++k) {
+    const tuners::FrontPoint& p = result.summary.front[k];
     std::vector<std::string> row = {std::to_string(p.eval)};
     for (Eigen::Index i = 0; i < p.values.size(); ++i) row.push_back(format_double(p.values[i]));
     for (Eigen::Index i = 0; i < p.theta.size(); ++i) row.push_back(format_double(p.theta[i]));
+    row.push_back(format_double(result.itae_validated[k].mean));
+    row.push_back(format_double(result.itae_validated[k].stddev));
     front.row(row);
   }
   front.write(dir / "front.csv");
@@ -300,6 +311,20 @@ nlohmann::json front_summary_json(const FrontResult& result, const FrontRequest&
                        {"identical", result.resimulated == static_cast<int>(s.front.size())},
                        {"what", "every front point re-simulated by a fresh scalar rollout; front.csv holds those "
                                 "values, equal bit for bit to the ones the run saw"}};
+  int holds = 0;  // validated ITAE within 5 % of the found one
+  double worst = 0.0;
+  for (std::size_t k = 0; k < result.itae_validated.size(); ++k) {
+    const double found = s.front[k].values[0], gap = (result.itae_validated[k].mean - found) / found;
+    holds += std::abs(gap) <= 0.05 ? 1 : 0;
+    worst = std::max(worst, std::abs(gap));
+  }
+  j["itae_validation"] = {{"points", static_cast<int>(result.itae_validated.size())},
+                          {"within_5_percent", holds},
+                          {"largest_relative_gap", worst},
+                          {"what", "the ITAE sum of every front point validated as a tuning run's best point (13 "
+                                   "rollouts under tiny initial-state perturbations; front.csv columns "
+                                   "itae_validated_mean and itae_validated_stddev); a point whose validated ITAE is "
+                                   "far above its found one sits on a lucky spot of one rollout"}};
   j["files"] = {{"front", "front.csv"},
                 {"hypervolume_curve", "hypervolume.csv"},
                 {"marks", "marks.csv"},

@@ -73,6 +73,9 @@ struct FrontResult {
   std::vector<FrontMark> marks;
   double marks_hypervolume = 0.0;  // of the four marks as one set
   int resimulated = 0;             // front points re-simulated (all of them)
+  // The ITAE sum of each front point validated as a tuning run's best point is (13 rollouts
+  // under tiny initial-state perturbations, docs/indices.md), in front order.
+  std::vector<tuners::ValidatedCost> itae_validated;
   int nonfinite_rollouts = 0;      // evaluations that scored the non-finite penalty
 };
 

@@ -11,12 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "closed_loop/controller_family.hpp"
+#include "objectives/auv_objective.hpp"
 #include "support/csv.hpp"
 #include "tests/cli_runner.hpp"
 
 namespace {
 
+using auvtune::AuvObjective;
 using auvtune::CsvTable;
+using auvtune::Scenario;
+using auvtune::parse_family;
+namespace tuners = auvtune::tuners;
 using auvtune::testing::CliRun;
 using auvtune::testing::run;
 
@@ -114,6 +120,31 @@ TEST(FrontCli, TheFrontIsTheNonDominatedSubsetOfTheTrace) {
   }
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, expected);
+}
+
+// Each front point's ITAE sum validated exactly as a tuning run's best point is.
+TEST(FrontCli, EveryFrontPointCarriesItsValidatedItae) {
+  const SmcRun& r = smc_run();
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
+  const auto s = nlohmann::json::parse(slurp(r.dir / "summary.json"));
+  const std::vector<std::string> names = s["parameter_names"].get<std::vector<std::string>>();
+  const CsvTable front = CsvTable::read(r.dir / "front.csv");
+  ASSERT_GT(front.size(), 0u);
+  Scenario scenario;
+  scenario.horizon_s = 2.0;
+  const AuvObjective itae(parse_family("smc"), scenario);
+  int within = 0;
+  for (std::size_t k = 0; k < front.size(); ++k) {
+    Eigen::VectorXd theta(static_cast<Eigen::Index>(names.size()));
+    for (std::size_t i = 0; i < names.size(); ++i) theta[static_cast<Eigen::Index>(i)] = front.number(k, names[i]);
+    const tuners::ValidatedCost v = itae.validate(theta);
+    EXPECT_EQ(front.number(k, "itae_validated_mean"), v.mean) << "point " << k;
+    EXPECT_EQ(front.number(k, "itae_validated_stddev"), v.stddev) << "point " << k;
+    EXPECT_EQ(v.values[0], front.number(k, "itae_sum")) << "the unperturbed rollout is the front's own";
+    within += std::abs(v.mean - front.number(k, "itae_sum")) <= 0.05 * front.number(k, "itae_sum") ? 1 : 0;
+  }
+  EXPECT_EQ(s["itae_validation"]["points"].get<int>(), static_cast<int>(front.size()));
+  EXPECT_EQ(s["itae_validation"]["within_5_percent"].get<int>(), within);
 }
 
 TEST(FrontCli, EveryFrontPointReSimulatesToItsValuesBitForBit) {
