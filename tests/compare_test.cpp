@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -66,12 +67,22 @@ std::map<std::string, std::string> files_under(const fs::path& dir, const std::s
   return out;
 }
 
+// The compare under test renames staged run directories into place while this walks the
+// tree (a worker's group finishes several runs at once): a walk that loses a directory
+// under its feet is simply made again.
 int count_files_named(const fs::path& dir, const std::string& name) {
-  int n = 0;
-  if (!fs::exists(dir)) return 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().filename() == name) ++n;
-  return n;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    try {
+      int n = 0;
+      if (!fs::exists(dir)) return 0;
+      for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file() && e.path().filename() == name) ++n;
+      return n;
+    } catch (const fs::filesystem_error&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  throw std::runtime_error("the run tree kept changing while it was counted: " + dir.string());
 }
 
 // A tiny tournament: every registered controller family (4: smc, sta, fsmc, pid) x 6 tuners
