@@ -66,6 +66,7 @@ struct CompareOptions {
   std::string horizon_s;  // default: the scenario's (quick: 5 s, unless --set gives the horizon)
   std::string out_dir;  // empty: a new runs/compare-<time>
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
+  bool early_abandoning = false;
   std::string worker_run, fail_run, crash_run;
   std::vector<std::string> include;  // run directories of tuners that are not auvtune's
   std::string suite, problem;         // --suite S / --problem ID: the tournament over suite problems
@@ -177,6 +178,7 @@ CompareConfig make_config(const CompareOptions& o, const CLI::App& cmd) {
   c.fail_run = o.fail_run;
   c.crash_run = o.crash_run;
   c.accept_unkeyed_runs = o.report_only;
+  c.early_abandoning = o.early_abandoning;
   return c;
 }
 
@@ -435,6 +437,9 @@ void add_compare_command(CLI::App& app) {
   cmd->add_flag("--force", opt->force, "start the tournament in --out again: remove what compare wrote there first");
   cmd->add_flag("--report-only", opt->report_only, "run nothing; rebuild tables, plots and compare.md from disk");
   cmd->add_flag("--no-plots", opt->no_plots, "skip the PNGs");
+  cmd->add_flag("--early-abandoning", opt->early_abandoning,
+                "pso and random_search let rollouts stop once past the value they compare them with: the same "
+                "results, faster; traces mark those values as lower bounds (give it again with --resume)");
   cmd->add_option("--include", opt->include,
                   "a run directory of an optimiser that is not auvtune's (auvtune.Run in Python, docs/python.md), "
                   "made with this tournament's scenario and budget; copied into --out and ranked with the tuners "

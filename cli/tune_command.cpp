@@ -28,6 +28,7 @@ struct TuneOptions {
   bool quiet = false;
   bool list = false;
   bool force = false;
+  bool early_abandoning = false;
   std::string gradient_boundary_layer = "0";
   std::vector<std::string> bounds;
   std::vector<double> x0;
@@ -74,6 +75,9 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--gradient-boundary-layer", opt->gradient_boundary_layer,
                   "phi of the smoothed law used for gradients only (0 = exact law)")
       ->capture_default_str();
+  cmd->add_flag("--early-abandoning", opt->early_abandoning,
+                "let rollouts stop once their partial ITAE sum passes the value the tuner compares them with "
+                "(pso, random_search); the same run bit for bit, faster; the trace marks those values as lower bounds");
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   cmd->add_flag("--quiet", opt->quiet, "no progress line");
   cmd->add_flag("--list-tuners", opt->list, "list the tuners and exit");
@@ -96,6 +100,7 @@ void add_tune_command(CLI::App& app) {
     r.gradient_boundary_layer =
         parse_real("--gradient-boundary-layer", opt->gradient_boundary_layer, Sign::kNonNegative);
     r.x0 = opt->x0;
+    r.early_abandoning = opt->early_abandoning;
     for (const auto& b : opt->bounds) r.bounds.push_back(parse_bound_override(b));
     r.tuner_options = tuners::parse_option_list(opt->tuner_options);
     if (!opt->out_dir.empty()) check_run_output(opt->out_dir, opt->force);
@@ -109,7 +114,7 @@ void add_tune_command(CLI::App& app) {
     } else {
       staged.emplace(opt->out_dir);
       recorder.emplace(staged->path(), parameter_spec(r.family, r.scenario).dimension(), false,
-                       part_names(r.objective));
+                       part_names(r.objective), r.early_abandoning);
     }
     const tuners::Summary s = run_tuning(r, progress.callback(), &*recorder);
     recorder->close();

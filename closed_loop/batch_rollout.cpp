@@ -21,13 +21,15 @@ struct Chunk {
   int width;  // kBatchLanes, 4, 2, or 1 (= the scalar rollout)
 };
 
-std::vector<Chunk> plan_chunks(int members) {
+// `min_width` 2 keeps a lone tail member on lanes (the scalar rollout cannot abandon), so
+// whether a member stops early does not depend on where in a batch it sits.
+std::vector<Chunk> plan_chunks(int members, int min_width) {
   std::vector<Chunk> chunks;
   int begin = 0;
   for (; begin + kBatchLanes <= members; begin += kBatchLanes) chunks.push_back({begin, kBatchLanes, kBatchLanes});
   const int tail = members - begin;
   if (tail > 0) {
-    int width = 1;
+    int width = min_width;
     while (width < tail) width *= 2;
     chunks.push_back({begin, tail, width});
   }
@@ -40,11 +42,15 @@ bool has_lanes_path(ControllerFamily family) { return family->simulate_lanes != 
 
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population, int threads,
-                                            IndexScope scope) {
+                                            IndexScope scope, const std::vector<double>* abandon_above) {
   for (const Eigen::VectorXd& theta : population) check_parameters(family, scenario, theta);
+  if (abandon_above != nullptr && abandon_above->size() != population.size())
+    throw std::invalid_argument("simulate_batch: " + std::to_string(abandon_above->size()) + " thresholds for " +
+                                std::to_string(population.size()) + " members");
   const int members = static_cast<int>(population.size());
   std::vector<Indices<double>> out(population.size());
-  const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members) : std::vector<Chunk>{};
+  const int min_width = abandon_above != nullptr ? 2 : 1;
+  const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members, min_width) : std::vector<Chunk>{};
   const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
   // Each unit writes only its own members' results (support/parallel_for.hpp).
   parallel_for(units, threads, [&](int u) {
@@ -55,7 +61,8 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
     const Chunk& c = chunks[u];
     const double* theta[kBatchLanes];
     for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
-    family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin]);
+    const double* thresholds = abandon_above != nullptr ? abandon_above->data() + c.begin : nullptr;
+    family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin], thresholds);
   });
   for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does
   return out;

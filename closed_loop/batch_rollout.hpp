@@ -70,9 +70,17 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // than leaving the inlining to GCC's size heuristics (BM_BatchChunk). The sanitizer build
 // (AUVTUNE_SANITIZE) turns it off: flattened and instrumented, this function takes GCC
 // longer to compile than the rest of the project together (AUVTUNE_FLATTEN, rollout.hpp).
+// Early abandoning, if `abandon_above` is not null (abandon_above[0 .. lanes_used)): every
+// kAbandonCheckSteps samples, a lane whose partial ITAE sum exceeds its threshold stops
+// (Indices::abandoned, objective = that partial sum, a lower bound of the full value). A
+// threshold that is not below kNonFinitePenalty never abandons, so "lower bound above the
+// threshold" also holds for a rollout that would have blown up. The chunk ends when every
+// lane has ended; a lane that does not abandon gets the bits of the full rollout.
+inline constexpr long kAbandonCheckSteps = 50;
+
 template <int N, template <typename> class Controller, bool kExtras, bool kStages>
 AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
-                                                 Indices<double>* out) {
+                                                 Indices<double>* out, const double* abandon_above) {
   using L = Lanes<N>;
   using Loop = ClosedLoop<L, Controller, kExtras>;
   using State = typename Loop::State;
@@ -91,9 +99,29 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
   State x = loop.initial_state();
   Mask alive = Mask::all(true);
   const Mask real = Mask::first(lanes_used);  // lanes that carry a population member (not padding)
+  Mask watched = Mask::all(false);  // lanes with a threshold that can abandon
+  if (abandon_above != nullptr)
+    for (int l = 0; l < lanes_used; ++l) watched.set(l, abandon_above[l] < kNonFinitePenalty);
   for (long n = 0;; ++n) {
     const typename Loop::Sample at_n = loop.sample(n, x, &acc);
     if (n == steps) break;
+    if (n % kAbandonCheckSteps == 0 && n > 0 && any_lane(watched & alive)) {
+      const L partial = acc.itae_sum();
+      Mask over = Mask::all(false);
+      for (int l = 0; l < lanes_used; ++l)
+        if (watched[l] && alive[l] && partial[l] > abandon_above[l]) over.set(l, true);
+      if (any_lane(over)) {
+        IndexAccumulator<L, kStages> snapshot = acc;
+        const Indices<L> r = snapshot.finish(false, n);
+        for (int l = 0; l < lanes_used; ++l) {
+          if (!over[l]) continue;
+          out[l] = batch_detail::lane_indices(r, l);
+          out[l].abandoned = true;
+        }
+        alive = alive & !over;
+        if (!any_lane(alive & real)) return;
+      }
+    }
     x = loop.advance(n, x, at_n, &acc);
     Mask finite = Mask::all(true);
     for (int i = 0; i < Loop::kDim; ++i) finite = finite & is_finite(x[i]);
@@ -115,14 +143,15 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
 
 template <int N, template <typename> class Controller>
 void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
-                   IndexScope scope = IndexScope::kSamples) {
+                   IndexScope scope = IndexScope::kSamples, const double* abandon_above = nullptr) {
   const bool extras = uses_loop_extras(scenario);
+  const double* a = abandon_above;
   if (scope == IndexScope::kStages) {
-    if (extras) return rollout_lanes_with<N, Controller, true, true>(scenario, theta, lanes_used, out);
-    return rollout_lanes_with<N, Controller, false, true>(scenario, theta, lanes_used, out);
+    if (extras) return rollout_lanes_with<N, Controller, true, true>(scenario, theta, lanes_used, out, a);
+    return rollout_lanes_with<N, Controller, false, true>(scenario, theta, lanes_used, out, a);
   }
-  if (extras) return rollout_lanes_with<N, Controller, true, false>(scenario, theta, lanes_used, out);
-  rollout_lanes_with<N, Controller, false, false>(scenario, theta, lanes_used, out);
+  if (extras) return rollout_lanes_with<N, Controller, true, false>(scenario, theta, lanes_used, out, a);
+  rollout_lanes_with<N, Controller, false, false>(scenario, theta, lanes_used, out, a);
 }
 
 // Rollouts of a whole population for one controller family, bit-identical per member to
@@ -132,10 +161,16 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
 // only, so it does not depend on `threads` or on the population's size or order.
 // Throws std::invalid_argument (from check_parameters) for the lowest-indexed invalid θ,
 // before any rollout runs. `scope` as for simulate(): what tuning needs is kSamples.
+// With `abandon_above` (one threshold per member, +inf: none), early abandoning: a member
+// whose partial ITAE sum passes its threshold may stop there (Indices::abandoned, objective
+// = a lower bound > threshold); members that do not are bit-identical to the full rollout.
+// A lone tail member then runs on 2 lanes, not the scalar rollout, so whether a member stops
+// depends on its θ and threshold only, not on the batch. Families without lanes never stop.
 // Defined in closed_loop/batch_rollout.cpp.
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population,
-                                            int threads, IndexScope scope = IndexScope::kStages);
+                                            int threads, IndexScope scope = IndexScope::kStages,
+                                            const std::vector<double>* abandon_above = nullptr);
 
 // Whether simulate_batch runs `family` across SIMD lanes (otherwise it falls back to one
 // scalar simulate() per member, still over `threads` threads, with the same results).

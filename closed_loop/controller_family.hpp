@@ -27,9 +27,11 @@ struct ControllerFamilyInfo {
   Indices<double> (*simulate)(const Scenario&, const double* theta, const SampleSink* sink, int trace_every,
                               IndexScope scope) = nullptr;
   // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
-  // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane.
+  // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane. With
+  // `abandon_above` (count thresholds, or null), lanes may stop early (early abandoning;
+  // width 1 never does).
   void (*simulate_lanes)(const Scenario&, const double* const* theta, int count, int width, IndexScope scope,
-                         Indices<double>* out) = nullptr;
+                         Indices<double>* out, const double* abandon_above) = nullptr;
 };
 
 // A handle to one registered family: cheap to copy, compared by identity.

@@ -44,7 +44,11 @@ struct Indices {
   S chattering_stages = S(0.0);      // Σ_k ‖τ_k − τ_k−1‖₁ over consecutive evaluation points (N)
   std::array<S, 3> peak_abs_tau = {S(0.0), S(0.0), S(0.0)};  // max_k |τ_k,i|: surge N, sway N, yaw N·m
   bool nonfinite = false;     // the state or the objective went non-finite; objective is the penalty
-  long steps_completed = 0;   // steps integrated before the end (or the blow-up)
+  long steps_completed = 0;   // steps integrated before the end (or the blow-up, or the abandoning)
+  // Early abandoning (simulate_batch with thresholds): the rollout stopped once its partial
+  // ITAE sum (samples t_0..t_n, n = steps_completed) passed the threshold; `objective` is
+  // that partial sum, a lower bound of the full rollout's, and the other indices are partial.
+  bool abandoned = false;
 };
 
 // Scores a non-finite objective as the penalty, flagged nonfinite (every path of

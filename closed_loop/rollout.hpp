@@ -280,6 +280,11 @@ class IndexAccumulator {
     if constexpr (kStages) stage(tau_applied, n < steps_ ? h_ / 6.0 : 0.0);
   }
 
+  // ITAE_x + ITAE_y + ITAE_ψ over the samples added so far, summed as finish() sums the
+  // objective: every term added is ≥ 0 and rounding is monotone, so the partial sum never
+  // exceeds the full rollout's (the lower bound early abandoning compares).
+  S itae_sum() const { return out_.channel[0].itae + out_.channel[1].itae + out_.channel[2].itae; }
+
   Indices<S> finish(bool nonfinite, long steps_completed) {
     out_.nonfinite = nonfinite;
     out_.steps_completed = steps_completed;

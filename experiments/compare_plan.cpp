@@ -64,6 +64,7 @@ TuningRequest request_of(const CompareConfig& config, const RunSpec& run) {
   r.seed = static_cast<std::uint64_t>(run.seed);
   r.threads = 1;  // one run per process/rank; population tuners still use SIMD lanes
   r.validate = true;
+  r.early_abandoning = config.early_abandoning;
   return r;
 }
 
@@ -170,6 +171,7 @@ nlohmann::json tournament_key(const CompareConfig& config) {
     r.objective = config.objective;
     if (run_key(r).contains("objective")) j["objective"] = run_key(r)["objective"];
   }
+  if (config.early_abandoning) j["early_abandoning"] = true;
   return j;
 }
 
@@ -292,7 +294,7 @@ bool execute_run(const CompareConfig& config, const RunSpec& run, const std::str
     // streams into it as the run goes, so memory does not grow with the budget.
     StagedDirectory staged(run_dir(config, run));
     TraceRecorder recorder(staged.path(), parameter_spec(request.family, request.scenario).dimension(),
-                           /*best_so_far_csv=*/true, part_names(request.objective));
+                           /*best_so_far_csv=*/true, part_names(request.objective), request.early_abandoning);
     const tuners::Summary s = run_tuning(request, {}, &recorder, broker);
     recorder.close();
     write_file_atomically(staged.path() / "summary.json",

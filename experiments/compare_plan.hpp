@@ -56,6 +56,9 @@ struct CompareConfig {
   ObjectiveSpec objective;
   std::optional<double> f_ref;
   std::string f_ref_source;  // how f_ref was found, for the report
+  // `--early-abandoning` (TuningRequest::early_abandoning): the same runs, faster; their
+  // traces mark lower bounds, and their run keys say so (a resume must give it too).
+  bool early_abandoning = false;
   // Test hooks (hidden options): the run "<controller>/<tuner>/<seed>" throws / aborts.
   std::string fail_run, crash_run;
 };

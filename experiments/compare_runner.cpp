@@ -67,6 +67,7 @@ nlohmann::json worker_job(const CompareConfig& config, const std::vector<RunSpec
   j["fail_run"] = config.fail_run;
   j["crash_run"] = config.crash_run;
   j["quiet"] = quiet;
+  j["early_abandoning"] = config.early_abandoning;
   return j;
 }
 
@@ -90,6 +91,7 @@ bool run_worker_job(std::istream& in) {
   }
   config.fail_run = j.value("fail_run", std::string());
   config.crash_run = j.value("crash_run", std::string());
+  config.early_abandoning = j.value("early_abandoning", false);
   std::vector<RunSpec> runs;
   std::vector<std::string> fingerprints;
   for (const nlohmann::json& r : j.at("runs")) {

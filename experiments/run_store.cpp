@@ -125,6 +125,8 @@ json run_key(const TuningRequest& r) {
     o["part_labels"] = r.objective.part_labels;
     j["objective"] = o;
   }
+  // Named only when on, like the objective: the results are the same, the traces are not.
+  if (r.early_abandoning) j["early_abandoning"] = true;
   return j;
 }
 

@@ -16,10 +16,12 @@ std::string best_so_far_line(const tuners::TraceRow& row) {
 }  // namespace
 
 TraceRecorder::TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv,
-                             std::vector<std::string> part_names)
-    : trace_(std::make_unique<AtomicFileWriter>(dir / "trace.csv")), part_columns_(part_names.size()) {
+                             std::vector<std::string> part_names, bool lower_bound_column)
+    : trace_(std::make_unique<AtomicFileWriter>(dir / "trace.csv")),
+      part_columns_(part_names.size()),
+      lower_bound_column_(lower_bound_column) {
   std::ostringstream header;
-  tuners::write_trace_csv_header(header, dimension, part_names);
+  tuners::write_trace_csv_header(header, dimension, part_names, lower_bound_column);
   trace_->write(header.str());
   if (best_so_far_csv) {
     best_ = std::make_unique<AtomicFileWriter>(dir / "best_so_far.csv");
@@ -40,7 +42,7 @@ void TraceRecorder::add(const tuners::TraceRow& row) {
   if (row.value == kNonFinitePenalty) ++nonfinite_;
   if (trace_) {
     std::ostringstream os;
-    tuners::write_trace_csv_row(os, row, part_columns_);
+    tuners::write_trace_csv_row(os, row, part_columns_, lower_bound_column_);
     trace_->write(os.str());
   }
   if (best_) {

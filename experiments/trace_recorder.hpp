@@ -21,8 +21,9 @@ class TraceRecorder {
   // Streams DIR/trace.csv for `dimension` coordinates, and DIR/best_so_far.csv if asked.
   // `part_names`: the objective's parts (Objective::part_names()), written as extra
   // value_<name> columns after the theta columns (tuners/trace.hpp).
+  // `lower_bound_column`: the run uses early abandoning; trace.csv gets the `lower_bound` column.
   TraceRecorder(const std::filesystem::path& dir, int dimension, bool best_so_far_csv,
-                std::vector<std::string> part_names = {});
+                std::vector<std::string> part_names = {}, bool lower_bound_column = false);
 
   // For TunerRunOptions::trace_output: rows go here only (Summary::trace stays empty).
   tuners::TraceOutput output();
@@ -40,6 +41,7 @@ class TraceRecorder {
 
   std::unique_ptr<AtomicFileWriter> trace_, best_;
   std::size_t part_columns_ = 0;
+  bool lower_bound_column_ = false;
   int rows_ = 0;
   int nonfinite_ = 0;
   double last_best_written_ = 0.0;

@@ -120,6 +120,7 @@ tuners::Summary run_tuning(const TuningRequest& request, tuners::ProgressCallbac
   run.threads = request.threads;
   run.validate = request.validate;
   run.x0 = start_point(request, objective);
+  run.early_abandoning = request.early_abandoning;
   run.progress = std::move(progress);
   if (recorder) run.trace_output = recorder->output();
   if (!broker) return tuners::run_tuner(request.tuner, objective, run, request.tuner_options);
@@ -171,6 +172,10 @@ nlohmann::json summary_to_json(const tuners::Summary& s, const TuningRequest& r,
   }
   j["nonfinite_rollouts"] = *nonfinite_rollouts;
   j["gradient_evaluations"] = s.gradient_evaluations;
+  if (r.early_abandoning) {
+    j["early_abandoning"] = true;
+    j["abandoned_evaluations"] = s.abandoned_evaluations;  // their trace values are lower bounds
+  }
   j["wall_time_s"] = s.wall_time_s;
   j["iteration_best_cost"] = s.iteration_best_cost;
   if (s.has_validated) {
@@ -199,8 +204,9 @@ void write_tuning_outputs(const std::filesystem::path& dir, const tuners::Summar
                           const TuningRequest& request) {
   std::ostringstream trace;
   const std::vector<std::string> parts = part_names(request.objective);
-  tuners::write_trace_csv_header(trace, summary.trace.empty() ? 0 : summary.trace.front().theta.size(), parts);
-  for (const tuners::TraceRow& row : summary.trace) tuners::write_trace_csv_row(trace, row, parts.size());
+  const bool bounds = request.early_abandoning;
+  tuners::write_trace_csv_header(trace, summary.trace.empty() ? 0 : summary.trace.front().theta.size(), parts, bounds);
+  for (const tuners::TraceRow& row : summary.trace) tuners::write_trace_csv_row(trace, row, parts.size(), bounds);
   write_file_atomically(dir / "trace.csv", trace.str());
   write_file_atomically(dir / "summary.json", summary_to_json(summary, request).dump(2) + "\n");
 }

@@ -43,6 +43,10 @@ struct TuningRequest {
   // Start point (`--x0`), one value per parameter, inside the bounds; empty: the tuner's own
   // (the box centre). Only for tuners that start from a point (TunerInfo::uses_start_point).
   std::vector<double> x0;
+  // Early abandoning (`--early-abandoning`, docs/tuners.md): the tuners that only compare a
+  // value against a threshold let a rollout stop once it is past it. Same result bit for bit;
+  // the trace marks the abandoned evaluations' values as lower bounds.
+  bool early_abandoning = false;
 };
 
 // Parses "name=lo:hi"; throws std::invalid_argument naming the text.

@@ -77,6 +77,22 @@ void AuvObjective::evaluate_batch_parts(const std::vector<Eigen::VectorXd>& popu
   if (objective_.scenario_set.empty()) parts->assign(population.size(), {});  // no parts without a set
 }
 
+void AuvObjective::evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
+                                          const std::vector<double>& abandon_above, std::vector<double>* values,
+                                          std::vector<char>* abandoned, int threads) const {
+  if (scenarios_.size() != 1) return Objective::evaluate_batch_bounded(population, abandon_above, values, abandoned, threads);
+  const std::vector<Indices<double>> indices =
+      simulate_batch(family_, scenarios_[0], population, threads, IndexScope::kSamples, &abandon_above);
+  values->resize(population.size());
+  abandoned->assign(population.size(), 0);
+  for (size_t i = 0; i < indices.size(); ++i) {
+    const Indices<double>& r = indices[i];
+    (*abandoned)[i] = r.abandoned ? 1 : 0;
+    // An abandoned member's partial ITAE sum: below f of either kind, above the threshold.
+    (*values)[i] = r.abandoned || !uses_effort_ ? r.objective : scenario_value(objective_, r);
+  }
+}
+
 std::vector<std::string> AuvObjective::part_names() const { return auvtune::part_names(objective_); }
 
 double AuvObjective::evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const {

@@ -44,6 +44,13 @@ class AuvObjective : public tuners::Objective {
   void evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                       int threads) const override;
 
+  // Abandons only without a scenario set (K = 1): the partial ITAE sum of the rollout is a
+  // lower bound of f for both kinds (the effort term is ≥ 0), and is what an abandoned member
+  // gets. With a set, every value is exact.
+  void evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
+                              const std::vector<double>& abandon_above, std::vector<double>* values,
+                              std::vector<char>* abandoned, int threads) const override;
+
   bool has_gradient() const override { return objective_kind(objective_.kind).has_gradient; }
   // Exact O(θ), and the gradient by forward-mode autodiff (ceres::Jet) through the same
   // templated rollout, of the law smoothed by options.gradient_boundary_layer.

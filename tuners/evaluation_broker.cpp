@@ -1,5 +1,6 @@
 #include "tuners/evaluation_broker.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace auvtune::tuners {
@@ -15,7 +16,19 @@ void EvaluationBroker::Member::evaluate(const Objective& objective, const std::v
     broker_->change_active(+1);
     active_ = true;
   }
-  broker_->evaluate(objective, points, values, parts);
+  Request request{&objective, &points, values, parts, nullptr, nullptr, nullptr};
+  broker_->submit(&request);
+}
+
+void EvaluationBroker::Member::evaluate_bounded(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
+                                                const std::vector<double>& abandon_above, std::vector<double>* values,
+                                                std::vector<char>* abandoned) {
+  if (!active_) {
+    broker_->change_active(+1);
+    active_ = true;
+  }
+  Request request{&objective, &points, values, nullptr, &abandon_above, abandoned, nullptr};
+  broker_->submit(&request);
 }
 
 void EvaluationBroker::Member::pause() {
@@ -24,14 +37,14 @@ void EvaluationBroker::Member::pause() {
   broker_->change_active(-1);
 }
 
-void EvaluationBroker::evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
-                                std::vector<double>* values, std::vector<std::vector<double>>* parts) {
-  if (points.empty()) {
-    values->clear();
-    if (parts) parts->clear();
+void EvaluationBroker::submit(Request* r) {
+  if (r->points->empty()) {
+    r->values->clear();
+    if (r->parts) r->parts->clear();
+    if (r->abandoned) r->abandoned->clear();
     return;
   }
-  Request request{&objective, &points, values, parts, nullptr};
+  Request& request = *r;
   std::unique_lock<std::mutex> lock(mutex_);
   pending_.push_back(&request);
   bool waited_out = false;
@@ -75,13 +88,32 @@ EvaluationBroker::Statistics EvaluationBroker::statistics() const {
 
 void EvaluationBroker::run_batch(const std::vector<Request*>& batch) {
   std::vector<Eigen::VectorXd> all;
-  for (const Request* r : batch) all.insert(all.end(), r->points->begin(), r->points->end());
+  bool bounded = false;  // some request abandons: the batch goes through evaluate_batch_bounded
+  for (const Request* r : batch) {
+    all.insert(all.end(), r->points->begin(), r->points->end());
+    bounded = bounded || r->abandon_above != nullptr;
+  }
   std::vector<double> values;
   std::vector<std::vector<double>> parts;
+  std::vector<char> abandoned;
   bool ok = true;
   try {
-    batch.front()->objective->evaluate_batch_parts(all, &values, &parts, 1);
-    ok = values.size() == all.size() && parts.size() == all.size();
+    if (bounded) {
+      // Only objectives without parts get thresholds (EvaluationBudget), and a batch's
+      // requests share one function: no request of this batch wants parts.
+      std::vector<double> thresholds;
+      for (const Request* r : batch) {
+        if (r->abandon_above) thresholds.insert(thresholds.end(), r->abandon_above->begin(), r->abandon_above->end());
+        else thresholds.insert(thresholds.end(), r->points->size(), std::numeric_limits<double>::infinity());
+      }
+      batch.front()->objective->evaluate_batch_bounded(all, thresholds, &values, &abandoned, 1);
+      parts.assign(all.size(), {});
+      ok = values.size() == all.size() && abandoned.size() == all.size();
+    } else {
+      batch.front()->objective->evaluate_batch_parts(all, &values, &parts, 1);
+      abandoned.assign(all.size(), 0);
+      ok = values.size() == all.size() && parts.size() == all.size();
+    }
   } catch (...) {
     ok = false;
   }
@@ -90,6 +122,10 @@ void EvaluationBroker::run_batch(const std::vector<Request*>& batch) {
     // objective, so every client sees what it would have seen without the broker.
     for (Request* r : batch) {
       try {
+        if (r->abandon_above) {
+          r->objective->evaluate_batch_bounded(*r->points, *r->abandon_above, r->values, r->abandoned, 1);
+          continue;
+        }
         std::vector<std::vector<double>> own_parts;
         r->objective->evaluate_batch_parts(*r->points, r->values, &own_parts, 1);
         if (r->parts) *r->parts = std::move(own_parts);
@@ -102,11 +138,10 @@ void EvaluationBroker::run_batch(const std::vector<Request*>& batch) {
   std::size_t offset = 0;
   for (Request* r : batch) {
     const std::size_t n = r->points->size();
-    r->values->assign(values.begin() + static_cast<std::ptrdiff_t>(offset),
-                      values.begin() + static_cast<std::ptrdiff_t>(offset + n));
-    if (r->parts)
-      r->parts->assign(parts.begin() + static_cast<std::ptrdiff_t>(offset),
-                       parts.begin() + static_cast<std::ptrdiff_t>(offset + n));
+    const auto from = static_cast<std::ptrdiff_t>(offset), to = static_cast<std::ptrdiff_t>(offset + n);
+    r->values->assign(values.begin() + from, values.begin() + to);
+    if (r->parts) r->parts->assign(parts.begin() + from, parts.begin() + to);
+    if (r->abandoned) r->abandoned->assign(abandoned.begin() + from, abandoned.begin() + to);
     offset += n;
   }
 }
@@ -136,6 +171,12 @@ void BrokeredObjective::evaluate_batch_parts(const std::vector<Eigen::VectorXd>&
                                              std::vector<double>* values, std::vector<std::vector<double>>* parts,
                                              int /*threads*/) const {
   member_->evaluate(inner_, population, values, parts);
+}
+
+void BrokeredObjective::evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
+                                               const std::vector<double>& abandon_above, std::vector<double>* values,
+                                               std::vector<char>* abandoned, int /*threads*/) const {
+  member_->evaluate_bounded(inner_, population, abandon_above, values, abandoned);
 }
 
 }  // namespace auvtune::tuners

@@ -57,6 +57,11 @@ class EvaluationBroker {
     // objective would have thrown it. Makes a paused member active again.
     void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
                   std::vector<std::vector<double>>* parts);
+    // The same with early abandoning (Objective::evaluate_batch_bounded): one threshold per
+    // point; the batch it shares then gives the others' points a threshold of +inf.
+    void evaluate_bounded(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
+                          const std::vector<double>& abandon_above, std::vector<double>* values,
+                          std::vector<char>* abandoned);
     // Work outside the broker follows: the others do not wait for this member until its
     // next evaluate().
     void pause();
@@ -79,11 +84,12 @@ class EvaluationBroker {
     const std::vector<Eigen::VectorXd>* points;
     std::vector<double>* values;
     std::vector<std::vector<double>>* parts;
+    const std::vector<double>* abandon_above;  // early abandoning: thresholds, or null
+    std::vector<char>* abandoned;              // with abandon_above: which values are bounds
     std::exception_ptr error;
     bool taken = false, done = false;
   };
-  void evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points, std::vector<double>* values,
-                std::vector<std::vector<double>>* parts);
+  void submit(Request* request);
   void change_active(int delta);
   static void run_batch(const std::vector<Request*>& batch);
 
@@ -123,6 +129,8 @@ class BrokeredObjective : public Objective {
                       int threads) const override;
   void evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                             std::vector<std::vector<double>>* parts, int threads) const override;
+  void evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population, const std::vector<double>& abandon_above,
+                              std::vector<double>* values, std::vector<char>* abandoned, int threads) const override;
 
  private:
   const Objective& inner_;

@@ -113,7 +113,10 @@ std::optional<double> EvaluationBudget::evaluate_with_gradient(const Eigen::Vect
 }
 
 int EvaluationBudget::evaluate_batch(const std::vector<Eigen::VectorXd>& population,
-                                     std::vector<double>* values) {
+                                     std::vector<double>* values, const std::vector<double>* abandon_above) {
+  if (abandon_above != nullptr && abandon_above->size() != population.size())
+    throw std::logic_error("EvaluationBudget::evaluate_batch: " + std::to_string(abandon_above->size()) +
+                           " thresholds for " + std::to_string(population.size()) + " points");
   const int k = std::min(static_cast<int>(population.size()), remaining());
   if (k < static_cast<int>(population.size())) refused_ = true;
   values->clear();
@@ -122,24 +125,45 @@ int EvaluationBudget::evaluate_batch(const std::vector<Eigen::VectorXd>& populat
   projected.reserve(static_cast<size_t>(k));
   for (int i = 0; i < k; ++i) projected.push_back(project(population[static_cast<size_t>(i)]));
   std::vector<std::vector<double>> parts;
-  if (parts_) objective_.evaluate_batch_parts(projected, values, &parts, threads_);
-  else objective_.evaluate_batch(projected, values, threads_);
+  std::vector<char> abandoned;
+  if (parts_) {
+    objective_.evaluate_batch_parts(projected, values, &parts, threads_);
+  } else if (abandon_above != nullptr) {
+    const std::vector<double> thresholds(abandon_above->begin(), abandon_above->begin() + k);
+    objective_.evaluate_batch_bounded(projected, thresholds, values, &abandoned, threads_);
+  } else {
+    objective_.evaluate_batch(projected, values, threads_);
+  }
   if (static_cast<int>(values->size()) != k)
     throw std::logic_error("Objective::evaluate_batch returned " + std::to_string(values->size()) +
                            " values for " + std::to_string(k) + " points");
   const double t = elapsed_s();
   for (int i = 0; i < k; ++i) {
     ++used_;
+    const bool lower_bound = !abandoned.empty() && abandoned[static_cast<size_t>(i)] != 0;
+    if (lower_bound) {
+      ++abandoned_;
+      // What the tuner relies on: the bound is above its threshold, so it decides alike.
+      if (!((*values)[static_cast<size_t>(i)] > (*abandon_above)[static_cast<size_t>(i)]))
+        throw std::logic_error("Objective::evaluate_batch_bounded abandoned point " + std::to_string(i) +
+                               " with a bound not above its threshold");
+    }
     record(projected[static_cast<size_t>(i)], (*values)[static_cast<size_t>(i)], false, t,
-           parts_ && i < static_cast<int>(parts.size()) ? std::move(parts[static_cast<size_t>(i)]) : std::vector<double>{});
+           parts_ && i < static_cast<int>(parts.size()) ? std::move(parts[static_cast<size_t>(i)]) : std::vector<double>{},
+           lower_bound);
   }
   maybe_report_progress(false);
   return k;
 }
 
 void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool gradient,
-                              double wall_time_s, std::vector<double> parts) {
-  if (std::isfinite(value) && value < best_value_) {
+                              double wall_time_s, std::vector<double> parts, bool lower_bound) {
+  // A lower bound is never a best point: its threshold was at least some value seen before
+  // (PSO: the particle's best; random search: the run's best), and the bound is above it.
+  if (lower_bound && value <= best_value_)
+    throw std::logic_error("EvaluationBudget: an abandoned evaluation's bound " + format_double(value) +
+                           " is not above the best so far " + format_double(best_value_));
+  if (!lower_bound && std::isfinite(value) && value < best_value_) {
     best_value_ = value;
     best_theta_ = theta;
   }
@@ -158,6 +182,7 @@ void EvaluationBudget::record(const Eigen::VectorXd& theta, double value, bool g
   row.gradient = gradient;
   row.theta = theta;
   row.parts = std::move(parts);
+  row.lower_bound = lower_bound;
   if (trace_output_.sink) trace_output_.sink(row);
   if (trace_output_.keep) trace_.push_back(std::move(row));
 }

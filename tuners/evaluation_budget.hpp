@@ -94,7 +94,16 @@ class EvaluationBudget {
   // Evaluates the projections of population[0 .. k-1], k = min(size, remaining()), with one
   // call of Objective::evaluate_batch(..., threads). On return values->size() == k; returns
   // k. If k < population.size(), refused() becomes true.
-  int evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values);
+  // With `abandon_above` (one threshold per point; early abandoning, docs/tuners.md): the
+  // objective may return, for point i, a lower bound above abandon_above[i] instead of the
+  // value (Objective::evaluate_batch_bounded); such rows are marked TraceRow::lower_bound,
+  // counted in abandoned(), and never become the best. A tuner may pass a threshold only if
+  // it decides alike for every value above it (and the threshold must not be below the
+  // best value seen so far).
+  int evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
+                     const std::vector<double>* abandon_above = nullptr);
+  // Evaluations whose value is a lower bound (early abandoning).
+  int abandoned() const { return abandoned_; }
 
   // Best finite value seen and its (projected) point; has_best() is false until then.
   bool has_best() const { return best_theta_.size() > 0; }
@@ -119,7 +128,7 @@ class EvaluationBudget {
 
  private:
   void record(const Eigen::VectorXd& theta, double value, bool gradient, double wall_time_s,
-              std::vector<double> parts = {});
+              std::vector<double> parts = {}, bool lower_bound = false);
   void maybe_report_progress(bool finished);
 
   const Objective& objective_;
@@ -135,6 +144,7 @@ class EvaluationBudget {
 
   int used_ = 0;
   int gradient_evaluations_ = 0;
+  int abandoned_ = 0;
   bool refused_ = false;
   double best_value_;
   Eigen::VectorXd best_theta_;

@@ -54,6 +54,18 @@ class Objective {
   virtual void evaluate_batch(const std::vector<Eigen::VectorXd>& population,
                               std::vector<double>* values, int threads) const;
 
+  // Early abandoning (opt-in: TunerRunOptions::early_abandoning, docs/tuners.md): like
+  // evaluate_batch, but the evaluation of population[i] may stop once its value is known to
+  // exceed abandon_above[i]. Then (*values)[i] is a lower bound of the value, strictly above
+  // abandon_above[i], and (*abandoned)[i] is 1; a member not abandoned gets exactly
+  // evaluate_batch's value. The default abandons nothing.
+  virtual void evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
+                                      const std::vector<double>& abandon_above, std::vector<double>* values,
+                                      std::vector<char>* abandoned, int threads) const {
+    evaluate_batch(population, values, threads);
+    abandoned->assign(population.size(), 0);
+  }
+
   // Gradient, where the objective can provide one (autodiff or analytic).
   virtual bool has_gradient() const { return false; }
   // Returns the value that the gradient belongs to (which may be of a smoothed surrogate,

@@ -92,7 +92,9 @@ Summary run_pso(const Objective& objective, const TunerRunOptions& run, const Ps
       reason = TerminationReason::kBudgetExhausted;
       break;
     }
-    const int evaluated = budget.evaluate_batch(x, &values);
+    // Early abandoning: a particle's value only matters if it is below its personal best
+    // (which is never below the global best), so the personal best is its threshold.
+    const int evaluated = budget.evaluate_batch(x, &values, run.early_abandoning ? &pbest_cost : nullptr);
     // Eqs. 20–21: personal and global bests, in particle order.
     for (int i = 0; i < evaluated; ++i) {
       const double f = values[static_cast<size_t>(i)];

@@ -30,7 +30,7 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
   double initial_cost = 0.0;
   std::vector<double> iteration_best;
   std::vector<Eigen::VectorXd> batch;
-  std::vector<double> values;
+  std::vector<double> values, thresholds;
   while (!budget.exhausted()) {
     // Draw only what will be evaluated: the stream is point-major, so a smaller budget or
     // another batch size gives a prefix of the same sequence of points.
@@ -38,7 +38,10 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
     batch.assign(static_cast<size_t>(k), Eigen::VectorXd(n));
     for (Eigen::VectorXd& point : batch)
       for (int d = 0; d < n; ++d) point[d] = rng.uniform(lb[d], ub[d]);
-    budget.evaluate_batch(batch, &values);
+    // Early abandoning: a point only matters if it is below the best so far (+inf before
+    // the first batch), the threshold of every point of the batch.
+    if (run.early_abandoning) thresholds.assign(batch.size(), budget.best_value());
+    budget.evaluate_batch(batch, &values, run.early_abandoning ? &thresholds : nullptr);
     if (iteration_best.empty()) initial_cost = budget.best_value();
     iteration_best.push_back(budget.best_value());
   }

@@ -9,14 +9,16 @@
 
 namespace auvtune::tuners {
 
-void write_trace_csv_header(std::ostream& out, Eigen::Index dimension, const std::vector<std::string>& part_names) {
+void write_trace_csv_header(std::ostream& out, Eigen::Index dimension, const std::vector<std::string>& part_names,
+                            bool lower_bound_column) {
   out << "eval,wall_time_s,value,best_so_far";
   for (Eigen::Index i = 0; i < dimension; ++i) out << ",theta_" << i;
   for (const std::string& name : part_names) out << ",value_" << name;
+  if (lower_bound_column) out << ",lower_bound";
   out << '\n';
 }
 
-void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns) {
+void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns, bool lower_bound_column) {
   out << row.eval << ',' << format_double(row.wall_time_s) << ',' << format_double(row.value)
       << ',' << format_double(row.best_so_far);
   for (Eigen::Index i = 0; i < row.theta.size(); ++i) out << ',' << format_double(row.theta[i]);
@@ -24,6 +26,7 @@ void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t par
     out << ',';
     if (i < row.parts.size()) out << format_double(row.parts[i]);
   }
+  if (lower_bound_column) out << ',' << (row.lower_bound ? 1 : 0);
   out << '\n';
 }
 

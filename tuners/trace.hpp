@@ -24,6 +24,9 @@ struct TraceRow {
   // Objective::evaluate_parts' parts, when the objective has parts (empty otherwise, and for
   // gradient evaluations, which return the value only).
   std::vector<double> parts;
+  // Early abandoning: `value` is a lower bound of the value (above the tuner's threshold),
+  // not the value itself.
+  bool lower_bound = false;
 };
 
 // Receives each row as it is recorded (e.g. a CSV writer streaming to disk).
@@ -44,10 +47,13 @@ void write_trace_csv(std::ostream& out, const std::vector<TraceRow>& trace);
 // The same CSV in pieces, for streaming: the header for `dimension` coordinates, then rows.
 // With `part_names` (Objective::part_names()), the header gets one more column per part,
 // `value_<name>`, after the theta columns, and each row its parts there (empty cells for a
-// row without parts); without, the format is exactly the one above.
+// row without parts); without, the format is exactly the one above. With
+// `lower_bound_column` (a run with early abandoning), a last column `lower_bound`: 1 where
+// the value is a lower bound, 0 where it is the value.
 void write_trace_csv_header(std::ostream& out, Eigen::Index dimension,
-                            const std::vector<std::string>& part_names = {});
-void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns = 0);
+                            const std::vector<std::string>& part_names = {}, bool lower_bound_column = false);
+void write_trace_csv_row(std::ostream& out, const TraceRow& row, std::size_t part_columns = 0,
+                         bool lower_bound_column = false);
 // Same, to a file; throws std::runtime_error if the file cannot be written.
 void write_trace_csv(const std::string& path, const std::vector<TraceRow>& trace);
 

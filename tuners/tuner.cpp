@@ -44,7 +44,9 @@ std::string Summary::BriefReport() const {
   std::ostringstream out;
   out << tuner << ": " << to_string(termination_reason) << ", best " << format_double(best_cost)
       << " (initial " << format_double(initial_cost) << "), " << evaluations_used << " evals ("
-      << gradient_evaluations << " gradient), " << wall_time_s << " s";
+      << gradient_evaluations << " gradient";
+  if (abandoned_evaluations > 0) out << ", " << abandoned_evaluations << " abandoned";
+  out << "), " << wall_time_s << " s";
   if (has_validated)
     out << ", validated " << validated.mean << " ± " << validated.stddev
         << " (n=" << validated.values.size() << ")";
@@ -82,6 +84,7 @@ Summary finish_summary(EvaluationBudget& budget, const TunerRunOptions& run, std
   s.initial_cost = initial_cost;
   s.evaluations_used = budget.evaluations_used();
   s.gradient_evaluations = budget.gradient_evaluations();
+  s.abandoned_evaluations = budget.abandoned();
   s.iteration_best_cost = std::move(iteration_best_cost);
   s.trace = budget.take_trace();
   budget.finish();

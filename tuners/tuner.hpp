@@ -33,6 +33,12 @@ struct TunerRunOptions {
   // they start at the centre of the box (simulated annealing at a random point). Must have the objective's dimension and lie inside its
   // bounds (checked when the run starts); the other tuners ignore it.
   std::optional<Eigen::VectorXd> x0;
+  // Early abandoning (docs/tuners.md): the tuners that only compare a value against a
+  // threshold (PSO: the particle's best; random search: the run's best) pass it with their
+  // batches, so a rollout may stop once its partial ITAE sum is past it. The run — points,
+  // bests, summary — is the same bit for bit; the abandoned evaluations' trace values are
+  // lower bounds (TraceRow::lower_bound). The other tuners ignore it.
+  bool early_abandoning = false;
 
   bool IsValid(std::string* why) const;
 };
@@ -60,6 +66,7 @@ struct Summary {
   double initial_cost = 0.0;
   int evaluations_used = 0;      // == trace.size() <= budget
   int gradient_evaluations = 0;  // how many of those were value+gradient calls
+  int abandoned_evaluations = 0;  // how many of those stopped early (a lower bound as value)
   double wall_time_s = 0.0;      // the run, without validation
 
   // Objective::validate(best_theta), after the run, not counted against the budget
