@@ -1,6 +1,7 @@
 #include "reports/compare_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "support/atomic_file.hpp"
+#include "closed_loop/controller_family.hpp"
 #include "reports/compare_stats.hpp"
 #include "reports/gnuplot.hpp"
 #include "experiments/landscape_slice.hpp"
@@ -550,6 +552,40 @@ Ranking rank_tuners(const std::vector<TunerData>& tuners, int seed_count) {
 // =======================================================================================
 // (c) Writing: tables, IOHprofiler logs, plots, markdown
 
+// The applied force of each tuner's best run (lowest validated cost): its best θ simulated
+// again with every index (IndexScope::kStages: τ after saturation at every RK4 stage, not
+// only at the samples) on the tournament's scenario — on each scenario of a set, keeping the
+// largest peak — against the scenario's thrust envelope (0: none).
+struct PeakForce {
+  std::string tuner;
+  int seed = 0;
+  double validated = 0.0;
+  std::array<double, 3> peak = {0.0, 0.0, 0.0};  // surge N, sway N, yaw N·m
+  bool nonfinite = false;
+};
+
+std::vector<PeakForce> peak_forces(const CompareConfig& config, const ControllerRuns& c) {
+  const std::vector<Scenario> scenarios =
+      config.objective.scenario_set.empty() ? std::vector<Scenario>{config.scenario} : config.objective.scenario_set;
+  std::vector<PeakForce> out;
+  for (const TunerData& t : c.tuners) {
+    const RunRecord* best = nullptr;
+    for (const RunRecord* r : t.ok())
+      if (!r->best_theta.empty() && (best == nullptr || r->validated_mean < best->validated_mean)) best = r;
+    if (best == nullptr) continue;
+    PeakForce p{t.name, best->spec.seed, best->validated_mean, {0.0, 0.0, 0.0}, false};
+    const Eigen::VectorXd theta =
+        Eigen::Map<const Eigen::VectorXd>(best->best_theta.data(), static_cast<Eigen::Index>(best->best_theta.size()));
+    for (const Scenario& s : scenarios) {
+      const Indices<double> r = simulate(c.family, s, theta, nullptr, 1, IndexScope::kStages);
+      p.nonfinite = p.nonfinite || r.nonfinite;
+      for (int k = 0; k < 3; ++k) p.peak[static_cast<size_t>(k)] = std::max(p.peak[static_cast<size_t>(k)], r.peak_abs_tau[k]);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
 std::string markdown_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -657,6 +693,37 @@ void write_summary_markdown(std::ostream& md, const std::vector<TunerData>& tune
         "were batched together waits for its group, so its wall time is the group's, not its own cost):";
   for (const Target& g : targets) md << " `" << g.name << "` = " << g.label << " = " << fmt(g.value, 6) << ";";
   md << "\n\n";
+}
+
+// tables/peak_force_<c>.csv: each tuner's best run, its peak applied force per channel and
+// whether it stays within the envelope.
+void write_peak_force_table(const ControllerFiles& files, const std::vector<PeakForce>& peaks, const Vec3<double>& limit) {
+  std::ostringstream os;
+  os << "tuner,seed,validated_mean,peak_surge_N,peak_sway_N,peak_yaw_Nm,limit_surge_N,limit_sway_N,limit_yaw_Nm,"
+        "within_limits,nonfinite\n";
+  for (const PeakForce& p : peaks) {
+    bool within = true;
+    for (int k = 0; k < 3; ++k) within = within && (limit[k] <= 0.0 || p.peak[static_cast<size_t>(k)] <= limit[k]);
+    os << p.tuner << ',' << p.seed << ',' << cell(p.validated);
+    for (double x : p.peak) os << ',' << cell(x);
+    for (int k = 0; k < 3; ++k) os << ',' << (limit[k] > 0.0 ? cell(limit[k]) : std::string());
+    os << ',' << (within ? 1 : 0) << ',' << (p.nonfinite ? 1 : 0) << '\n';
+  }
+  write_file_atomically(files.table("peak_force"), os.str());
+}
+
+void write_peak_force_markdown(std::ostream& md, const std::string& controller, const std::vector<PeakForce>& peaks,
+                               const Vec3<double>& limit) {
+  if (peaks.empty()) return;
+  auto envelope = [&](int k) { return limit[k] > 0.0 ? fmt(limit[k], 4) : std::string("none"); };
+  md << "Peak applied force of each tuner's best run (lowest validated cost), its θ simulated again with the force "
+        "taken at every evaluation point of the law (every RK4 stage), after saturation; envelope "
+     << envelope(0) << " N surge / " << envelope(1) << " N sway / " << envelope(2) << " N·m yaw (`tables/peak_force_"
+     << controller << ".csv`):\n\n| tuner | seed | validated | peak surge N | peak sway N | peak yaw N·m |\n|---|---|---|---|---|---|\n";
+  for (const PeakForce& p : peaks)
+    md << "| " << markdown_escape(p.tuner) << " | " << p.seed << " | " << fmt(p.validated) << " | " << fmt(p.peak[0], 4)
+       << " | " << fmt(p.peak[1], 4) << " | " << fmt(p.peak[2], 4) << " |\n";
+  md << '\n';
 }
 
 // tables/curve_<c>_<tuner>.csv (vs evaluations) and wall/curve_<c>_<tuner>.csv (vs wall seconds).
@@ -1001,6 +1068,10 @@ ControllerReport build_controller_report(const CompareConfig& config, const Repo
   const Ranking ranking = rank_tuners(tuners, config.seeds);
   write_ranking_tables(files, tuners, ranking);
   write_ranking_markdown(md, rep.runs.name, tuners, summaries, ranking);
+
+  const std::vector<PeakForce> peaks = peak_forces(config, rep.runs);
+  write_peak_force_table(files, peaks, config.scenario.disturbance.tau_max);
+  write_peak_force_markdown(md, rep.runs.name, peaks, config.scenario.disturbance.tau_max);
 
   rep.slice = load_slice(files);
   write_ioh(config, rep.runs);

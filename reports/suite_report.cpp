@@ -10,6 +10,7 @@
 #include "reports/compare_stats.hpp"
 #include "reports/gnuplot.hpp"
 #include "support/atomic_file.hpp"
+#include "support/csv.hpp"
 #include "support/format.hpp"
 
 namespace auvtune {
@@ -186,6 +187,40 @@ int build_suite_report(const SuiteTournament& suite, const ReportSetup& setup) {
     md << '\n';
   }
   write_file_atomically(tables / "suite_problems.csv", csv.str());
+
+  // Per problem, its best run (lowest validated cost over every tuner and seed) and that
+  // run's peak applied force, from the problem's own tables/peak_force_<family>.csv.
+  std::ostringstream peaks;
+  peaks << "problem,instance,tuner,seed,validated_mean,peak_surge_N,peak_sway_N,peak_yaw_Nm,limit_surge_N,"
+           "limit_sway_N,limit_yaw_Nm,within_limits\n";
+  md << "## Best run per problem and its applied force\n\nThe run with the lowest validated cost of each problem "
+        "(any tuner, any seed), and the peak |τ| its θ applies, taken at every evaluation point of the law "
+        "after saturation (`tables/suite_peak_force.csv`):\n\n"
+        "| problem | instance | best tuner (seed) | validated | peak surge N | peak sway N | peak yaw N·m | envelope |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (const ProblemRuns& p : problems) {
+    const CompareConfig& c = *p.config;
+    const std::filesystem::path file = c.out_dir / "tables" / ("peak_force_" + family_name(c.controllers.front()) + ".csv");
+    if (!std::filesystem::exists(file)) continue;
+    const CsvTable t = CsvTable::read(file);
+    std::size_t best = t.size();
+    for (std::size_t r = 0; r < t.size(); ++r)
+      if (best == t.size() || t.number(r, "validated_mean") < t.number(best, "validated_mean")) best = r;
+    if (best == t.size()) continue;
+    auto limit = [&](const char* column) { return t.cell(best, column).empty() ? std::string("none") : t.cell(best, column); };
+    peaks << c.problem << ',' << c.instance << ',' << t.cell(best, "tuner") << ',' << t.cell(best, "seed") << ','
+          << t.cell(best, "validated_mean") << ',' << t.cell(best, "peak_surge_N") << ',' << t.cell(best, "peak_sway_N")
+          << ',' << t.cell(best, "peak_yaw_Nm") << ',' << t.cell(best, "limit_surge_N") << ','
+          << t.cell(best, "limit_sway_N") << ',' << t.cell(best, "limit_yaw_Nm") << ',' << t.cell(best, "within_limits")
+          << '\n';
+    md << "| " << c.problem << " | " << c.instance << " | " << t.cell(best, "tuner") << " (" << t.cell(best, "seed")
+       << ") | " << format_significant(t.number(best, "validated_mean"), 4) << " | "
+       << format_significant(t.number(best, "peak_surge_N"), 4) << " | " << format_significant(t.number(best, "peak_sway_N"), 4)
+       << " | " << format_significant(t.number(best, "peak_yaw_Nm"), 4) << " | " << limit("limit_surge_N") << " / "
+       << limit("limit_sway_N") << " / " << limit("limit_yaw_Nm") << " |\n";
+  }
+  md << '\n';
+  write_file_atomically(tables / "suite_peak_force.csv", peaks.str());
   if (setup.plots && !tuners.empty()) {
     std::ostringstream gp;
     gp << "set termoption noenhanced\nset logscale x\nset grid\nset key outside right top\nset yrange [0:1]\n"
@@ -197,7 +232,8 @@ int build_suite_report(const SuiteTournament& suite, const ReportSetup& setup) {
     gp << '\n';
     render_png(suite.out_dir / "plots" / "suite_ecdf.png", gp.str());
   }
-  md << "## Files\n\n- `tables/suite_ecdf.csv`, `tables/suite_problems.csv`, `plots/suite_ecdf.png`\n"
+  md << "## Files\n\n- `tables/suite_ecdf.csv`, `tables/suite_problems.csv`, `tables/suite_peak_force.csv`, "
+        "`plots/suite_ecdf.png`\n"
         "- `problems/<suite>_<family>/instance-<k>/`: each problem's tournament (runs, tables, `ioh/` with the "
         "problem id as funcName, its instance and dimension, compare.md)\n";
   write_file_atomically(suite.out_dir / "compare.md", md.str());

@@ -7,6 +7,7 @@
 //                                 per tuner the fraction reached within e evaluations
 //   DIR/tables/suite_problems.csv per problem and tuner: f_ref and where it came from,
 //                                 median and best found, success and ERT at 1.1 and 1.01 f_ref
+//   DIR/tables/suite_peak_force.csv per problem its best run and that run's peak applied force
 //   DIR/plots/suite_ecdf.png      the ECDF (gnuplot)
 //   DIR/compare.md                the per-problem tables and the ECDF
 // f_ref is the committed reference value (problems/reference_value.hpp); a problem without

@@ -169,6 +169,25 @@ TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromR
   EXPECT_NE(before.find("ref_x1.1,1.1 x the reference value f_ref,0.055"), std::string::npos) << before;
   const std::string ioh = read(dir / "problems" / "realistic_smc" / "instance-1" / "ioh" / "pso" / "IOHprofiler_f1_SMC.info");
   EXPECT_NE(ioh.find("funcName = 'realistic/smc'"), std::string::npos) << ioh;
+  // Peak applied force of each problem's best run: within the realistic envelope, and the
+  // peaks of the best run's θ simulated again on the problem.
+  const CsvTable peaks = CsvTable::read(dir / "tables" / "suite_peak_force.csv");
+  ASSERT_EQ(peaks.size(), 4u);
+  for (std::size_t row = 0; row < peaks.size(); ++row) {
+    const std::string id = peaks.cell(row, "problem");
+    const Problem p = make_problem(id, 1, {"simulation.horizon=0.5"});
+    const std::string family = family_name(p.family);
+    EXPECT_EQ(peaks.number(row, "within_limits"), 1.0) << id;
+    EXPECT_EQ(peaks.number(row, "limit_surge_N"), p.scenario.disturbance.tau_max[0]) << id;
+    const std::filesystem::path run_dir = dir / "problems" / ("realistic_" + family) / "instance-1" / "runs" / family /
+                                          peaks.cell(row, "tuner") / ("seed-" + peaks.cell(row, "seed"));
+    const Eigen::VectorXd theta = parse_parameters(p.family, p.scenario, (run_dir / "summary.json").string()).theta;
+    const Indices<double> again = simulate(p.family, p.scenario, theta);
+    EXPECT_EQ(peaks.number(row, "peak_surge_N"), again.peak_abs_tau[0]) << id;
+    EXPECT_EQ(peaks.number(row, "peak_yaw_Nm"), again.peak_abs_tau[2]) << id;
+    for (int c = 0; c < 3; ++c) EXPECT_LE(again.peak_abs_tau[c], p.scenario.disturbance.tau_max[c]) << id;
+  }
+  EXPECT_NE(md.find("Best run per problem and its applied force"), std::string::npos);
   r = run(base + "--tuners random_search,pso,nlopt:GN_DIRECT_L --resume --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read(targets), before) << "targets come from f_ref, not from the runs";
