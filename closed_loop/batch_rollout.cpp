@@ -52,6 +52,14 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   const int min_width = abandon_above != nullptr ? 2 : 1;
   const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members, min_width) : std::vector<Chunk>{};
   const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
+  // E(t_n) depends on the scenario and n only: with more than one chunk, computed once here
+  // (the same values each chunk would compute; measured: the draws and the current's
+  // sin/cos were half of a realistic-suite rollout).
+  std::vector<Vec3<double>> disturbance;
+  if (chunks.size() > 1 && scenario.disturbance.level != 0.0) {
+    disturbance.resize(static_cast<size_t>(scenario.steps()));
+    for (long n = 0; n < scenario.steps(); ++n) disturbance[static_cast<size_t>(n)] = process_disturbance(scenario.disturbance, n);
+  }
   // Each unit writes only its own members' results (support/parallel_for.hpp).
   parallel_for(units, threads, [&](int u) {
     if (!has_lanes_path(family)) {
@@ -61,8 +69,10 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
     const Chunk& c = chunks[u];
     const double* theta[kBatchLanes];
     for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
-    const double* thresholds = abandon_above != nullptr ? abandon_above->data() + c.begin : nullptr;
-    family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin], thresholds);
+    LaneInputs inputs;
+    inputs.abandon_above = abandon_above != nullptr ? abandon_above->data() + c.begin : nullptr;
+    inputs.disturbance_table = disturbance.empty() ? nullptr : disturbance.data();
+    family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin], inputs);
   });
   for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does
   return out;

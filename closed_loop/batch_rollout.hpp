@@ -70,7 +70,8 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // than leaving the inlining to GCC's size heuristics (BM_BatchChunk). The sanitizer build
 // (AUVTUNE_SANITIZE) turns it off: flattened and instrumented, this function takes GCC
 // longer to compile than the rest of the project together (AUVTUNE_FLATTEN, rollout.hpp).
-// Early abandoning, if `abandon_above` is not null (abandon_above[0 .. lanes_used)): every
+// `inputs.disturbance_table`: the batch's E(t_n) table (else computed at each step).
+// Early abandoning, if `inputs.abandon_above` is not null (abandon_above[0 .. lanes_used)): every
 // kAbandonCheckSteps samples, a lane whose partial ITAE sum exceeds its threshold stops
 // (Indices::abandoned, objective = that partial sum, a lower bound of the full value). A
 // threshold that is not below kNonFinitePenalty never abandons, so "lower bound above the
@@ -80,7 +81,8 @@ inline constexpr long kAbandonCheckSteps = 50;
 
 template <int N, template <typename> class Controller, bool kExtras, bool kStages>
 AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
-                                                 Indices<double>* out, const double* abandon_above) {
+                                                 Indices<double>* out, const LaneInputs& inputs) {
+  const double* abandon_above = inputs.abandon_above;
   using L = Lanes<N>;
   using Loop = ClosedLoop<L, Controller, kExtras>;
   using State = typename Loop::State;
@@ -93,7 +95,7 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
     for (int l = 0; l < N; ++l) theta_lanes[p].set(l, theta[l < lanes_used ? l : 0][p]);
   }
 
-  Loop loop(scenario, theta_lanes);
+  Loop loop(scenario, theta_lanes, inputs.disturbance_table);
   const long steps = scenario.steps();
   IndexAccumulator<L, kStages> acc(scenario.step_s, steps);
   State x = loop.initial_state();
@@ -143,9 +145,9 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
 
 template <int N, template <typename> class Controller>
 void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
-                   IndexScope scope = IndexScope::kSamples, const double* abandon_above = nullptr) {
+                   IndexScope scope = IndexScope::kSamples, const LaneInputs& inputs = {}) {
   const bool extras = uses_loop_extras(scenario);
-  const double* a = abandon_above;
+  const LaneInputs& a = inputs;
   if (scope == IndexScope::kStages) {
     if (extras) return rollout_lanes_with<N, Controller, true, true>(scenario, theta, lanes_used, out, a);
     return rollout_lanes_with<N, Controller, false, true>(scenario, theta, lanes_used, out, a);

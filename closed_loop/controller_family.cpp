@@ -19,9 +19,9 @@ Indices<double> simulate_law(const Scenario& scenario, const double* theta, cons
 
 template <template <typename> class Law>
 void simulate_law_lanes(const Scenario& scenario, const double* const* theta, int count, int width,
-                        IndexScope scope, Indices<double>* out, const double* abandon_above) {
-  if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope, abandon_above);
-  if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out, scope, abandon_above);
+                        IndexScope scope, Indices<double>* out, const LaneInputs& inputs) {
+  if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope, inputs);
+  if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out, scope, inputs);
   if (width == 1) {
     out[0] = rollout<double, Law>(scenario, theta[0], nullptr, 1, scope);
     return;

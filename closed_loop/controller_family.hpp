@@ -28,10 +28,10 @@ struct ControllerFamilyInfo {
                               IndexScope scope) = nullptr;
   // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
   // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane. With
-  // `abandon_above` (count thresholds, or null), lanes may stop early (early abandoning;
-  // width 1 never does).
+  // `inputs.abandon_above` (count thresholds, or null), lanes may stop early (early
+  // abandoning; width 1 never does); `inputs.disturbance_table`: the batch's E(t_n).
   void (*simulate_lanes)(const Scenario&, const double* const* theta, int count, int width, IndexScope scope,
-                         Indices<double>* out, const double* abandon_above) = nullptr;
+                         Indices<double>* out, const LaneInputs& inputs) = nullptr;
 };
 
 // A handle to one registered family: cheap to copy, compared by identity.

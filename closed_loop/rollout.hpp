@@ -40,6 +40,22 @@ inline bool uses_loop_extras(const Scenario& s) {
   return s.measurement.active() || (s.mode == ControllerMode::kSampled && s.control_period_steps() > 1);
 }
 
+// E(t_n) (docs/model.md (M13)): level · n(t_n), per channel or one draw shared by all three.
+// It depends on the scenario and n only, so a batch of rollouts can compute it once
+// (simulate_batch) and hand every chunk the table.
+inline Vec3<double> process_disturbance(const Disturbance& d, long n) {
+  if (d.level == 0.0) return Vec3<double>::Zero();
+  const Vec3<double> draw = step_noise(d.seed, n);
+  if (d.shared) return Vec3<double>::Constant(d.level * draw[0]);
+  return Vec3<double>(d.level * draw);
+}
+
+// What simulate_batch hands a chunk of SIMD lanes besides θ (closed_loop/batch_rollout.hpp).
+struct LaneInputs {
+  const double* abandon_above = nullptr;            // one threshold per lane used (early abandoning), or null
+  const Vec3<double>* disturbance_table = nullptr;  // E(t_n), n = 0..N−1 (process_disturbance), or null
+};
+
 // What ClosedLoop::advance is handed when no index wants the RK4 stages.
 struct NoStageIndices {
   static constexpr bool kStages = false;
@@ -55,12 +71,18 @@ class ClosedLoop {
   using State = Eigen::Matrix<S, kDim, 1>;
   using Law = LawOutput<S, kStates>;
 
-  ClosedLoop(const Scenario& scenario, const S* theta)
+  // `disturbance_table`: E(t_n) for n = 0..N−1 (process_disturbance), computed once for a
+  // batch of rollouts; null: computed at each step. Either way the same values.
+  ClosedLoop(const Scenario& scenario, const S* theta, const Vec3<double>* disturbance_table = nullptr)
       : scenario_(scenario),
         plant_(scenario.simulated_plant()),
         controller_(scenario.controller_settings(), theta),
         period_steps_(kExtras && scenario.mode == ControllerMode::kSampled ? scenario.control_period_steps() : 1),
-        measurement_on_(kExtras && scenario.measurement.active()) {}
+        measurement_on_(kExtras && scenario.measurement.active()),
+        disturbance_table_(disturbance_table),
+        // The current's earth-frame components, once per rollout instead of at every stage.
+        current_x_mps_(scenario.disturbance.current_speed_mps * cos_of(scenario.disturbance.current_direction_rad)),
+        current_y_mps_(scenario.disturbance.current_speed_mps * sin_of(scenario.disturbance.current_direction_rad)) {}
 
   State initial_state() const {
     State x;
@@ -111,11 +133,8 @@ class ClosedLoop {
     if (scenario_.disturbance.current_speed_mps != 0.0) {
       // Constant earth-frame current V_c: damping and Coriolis act on ν_r = ν − Jᵀ V_c
       // (the usual simplification that neglects ν̇_c).
-      const double vc = scenario_.disturbance.current_speed_mps;
-      const double cd = cos_of(scenario_.disturbance.current_direction_rad);
-      const double sd = sin_of(scenario_.disturbance.current_direction_rad);
-      nu_rel[0] = nu_rel[0] - (p.cos_psi * S(vc * cd) + p.sin_psi * S(vc * sd));
-      nu_rel[1] = nu_rel[1] - (-p.sin_psi * S(vc * cd) + p.cos_psi * S(vc * sd));
+      nu_rel[0] = nu_rel[0] - (p.cos_psi * S(current_x_mps_) + p.sin_psi * S(current_y_mps_));
+      nu_rel[1] = nu_rel[1] - (-p.sin_psi * S(current_x_mps_) + p.cos_psi * S(current_y_mps_));
     }
     const Vec3<S> nu_dot = plant_.body_acceleration(nu_rel, force);
     for (int i = 0; i < 3; ++i) {
@@ -190,13 +209,10 @@ class ClosedLoop {
     return rk4_step(t, x, k1, h, f);
   }
 
-  // E(t_n) (docs/model.md (M13)): level · n(t_n), per channel or one draw shared by all three.
+  // E(t_n): from the batch's table if there is one.
   Vec3<double> disturbance_at(long n) const {
-    const Disturbance& d = scenario_.disturbance;
-    if (d.level == 0.0) return Vec3<double>::Zero();
-    const Vec3<double> draw = step_noise(d.seed, n);
-    if (d.shared) return Vec3<double>::Constant(d.level * draw[0]);
-    return Vec3<double>(d.level * draw);
+    if (disturbance_table_ != nullptr) return disturbance_table_[n];
+    return process_disturbance(scenario_.disturbance, n);
   }
 
   // The RK4 quadrature weight of stage 1..4 (h/6, h/3, h/3, h/6): ∫‖τ‖² dt over a step
@@ -221,6 +237,8 @@ class ClosedLoop {
   Ctrl controller_;
   long period_steps_;
   bool measurement_on_;
+  const Vec3<double>* disturbance_table_;
+  double current_x_mps_, current_y_mps_;  // V_c (cos β_c, sin β_c)
   Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
 };
 
