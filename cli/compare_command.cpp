@@ -190,7 +190,6 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (cmd.count(other))
       throw std::invalid_argument(std::string(other) + " does not go with " + (o.suite.empty() ? "--problem" : "--suite") +
                                   " (the problems give the controllers and scenarios)");
-  if (mpi_launched()) throw std::invalid_argument("--suite/--problem run in worker processes, not under MPI");
   const std::vector<int> instances = cmd.count("--instance") ? parse_instances(o.instance) : std::vector<int>{1};
   const std::string instance_text = cmd.count("--instance") ? o.instance : "1";
   CompareOptions base_options = o;
@@ -227,18 +226,29 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
   }
   const auto start = std::chrono::steady_clock::now();
   const std::string started = utc_now();
+  // Under MPI (`mpirun -np N auvtune compare --suite …`) every rank resolves the same
+  // problems from the same suite files; rank 0 owns the directory and the reports, and the
+  // ranks drain each problem's pending runs round-robin, in-process, one problem after the
+  // other (as the plain compare does under MPI).
+  const MpiSession mpi;
+  const bool on_ranks = mpi.size() > 1 || mpi_launched();
   std::unique_ptr<DirectoryLock> lock;
   if (suite.out_dir.empty()) {
     if (o.resume) throw std::invalid_argument("--resume needs --out DIR, the directory of the tournament");
     if (o.force) throw std::invalid_argument("--force needs --out DIR, the directory to replace");
-    suite.out_dir = claim_default_output_dir("compare");
-    lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
+    std::string dir;
+    if (mpi.rank() == 0) dir = claim_default_output_dir("compare").string();
+    suite.out_dir = mpi.broadcast(dir);
+    if (mpi.rank() == 0) lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
   } else {
     check_output_dir(suite.out_dir, true, false);
-    std::filesystem::create_directories(suite.out_dir);
-    lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
-    check_output_dir(suite.out_dir, o.resume, o.force);
-    if (o.force) remove_owned_entries(suite.out_dir, kCompareOutputs);
+    if (mpi.rank() == 0) {
+      std::filesystem::create_directories(suite.out_dir);
+      lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
+      check_output_dir(suite.out_dir, o.resume, o.force);
+      if (o.force) remove_owned_entries(suite.out_dir, kCompareOutputs);
+    }
+    mpi.barrier();
   }
   for (CompareConfig& c : suite.problems) {
     const std::string family = family_name(c.controllers.front());
@@ -248,28 +258,38 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
   }
   ReportSetup setup;
   const int runs_per_worker = runs_per_worker_of(o, cmd);
-  setup.execution = execution_text(threads, runs_per_worker);
+  setup.execution = on_ranks ? std::to_string(mpi.size()) + " MPI rank(s), static round-robin over the pending runs"
+                             : execution_text(threads, runs_per_worker);
   setup.threads = threads;
   setup.plots = !o.no_plots;
   setup.quiet = o.quiet;
   int planned = 0, failed = 0;
   for (const CompareConfig& c : suite.problems) {
     const auto problem_start = std::chrono::steady_clock::now();
-    std::filesystem::create_directories(c.out_dir);
+    if (mpi.rank() == 0) std::filesystem::create_directories(c.out_dir);
     const std::vector<RunSpec> plan = plan_runs(c);
     planned += static_cast<int>(plan.size());
+    if (mpi.rank() == 0)
+      for (const RunSpec& r : plan) StagedDirectory::remove_leftovers(run_dir(c, r));
+    mpi.barrier();  // leftovers gone before any rank reads the run states
     std::vector<RunSpec> pending;
     for (const RunSpec& r : plan) {
-      StagedDirectory::remove_leftovers(run_dir(c, r));
       std::string unreadable;
       if (run_state(c, r, &unreadable) != RunState::kFinished) pending.push_back(r);
     }
-    write_tournament(c);
-    if (!o.quiet)
+    if (mpi.rank() == 0) write_tournament(c);
+    if (!o.quiet && mpi.rank() == 0)
       std::cerr << "compare: " << c.problem << " instance " << c.instance << ": " << plan.size() << " runs, "
                 << pending.size() << " to run; f_ref "
                 << (c.f_ref ? format_double(*c.f_ref) : std::string("missing (targets from the best found)")) << "\n";
-    run_in_processes(c, pending, threads, o.quiet, runs_per_worker);
+    if (on_ranks) {
+      mpi.barrier();  // every rank has computed `pending` before anyone writes
+      run_on_ranks(c, pending, mpi, o.quiet || mpi.rank() != 0);
+      mpi.barrier();
+    } else {
+      run_in_processes(c, pending, threads, o.quiet, runs_per_worker);
+    }
+    if (mpi.rank() != 0) continue;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - problem_start).count();
     append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
     ReportSetup quiet_setup = setup;
@@ -277,6 +297,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     build_report(c, quiet_setup);
     for (const RunSpec& r : plan) failed += run_state(c, r) == RunState::kFailed ? 1 : 0;
   }
+  if (mpi.rank() != 0) return;
   const int loaded = build_suite_report(suite, setup);
   (void)start;
   std::cout << "compare: " << loaded << "/" << planned << " runs in the report; wrote "

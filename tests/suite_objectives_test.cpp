@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "cli_runner.hpp"
 #include "closed_loop/batch_rollout.hpp"
@@ -225,6 +226,38 @@ TEST(SuiteCompare, SeveralInstancesAreTournamentsOfTheirOwnInOneReport) {
     EXPECT_NE(r.output.find("--instance"), std::string::npos) << bad << ": " << r.output;
   }
   std::filesystem::remove_all(dir);
+}
+
+// Under MPI the suite's tournaments are drained by the ranks: the same tables as the
+// worker processes make.
+TEST(SuiteCompare, TwoMpiRanksGiveTheSameTables) {
+#ifndef AUVTUNE_HAVE_MPI
+  GTEST_SKIP() << "built without MPI";
+#endif
+  if (testing::run_shell("command -v mpirun").exit_code != 0) GTEST_SKIP() << "mpirun not installed";
+  const std::filesystem::path plain = scratch("mpi_plain"), ranks = scratch("mpi_ranks");
+  const std::string args = " compare --problem realistic/pid --instance 1-2 --seeds 2 --budget 8 --horizon 0.5 "
+                           "--tuners random_search,pso,nlopt:LN_BOBYQA --quiet --no-plots ";
+  CliRun r = run(args + "--threads 2 --out " + plain.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
+  r = testing::run_shell("mpirun" + root + " --oversubscribe -np 2 " + std::string(AUVTUNE_BINARY) + args + "--out " +
+                         ranks.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read(ranks / "problems" / "realistic_pid" / "instance-2" / "compare.md").find("2 MPI rank(s)"),
+            std::string::npos);
+  int compared = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(plain / "problems")) {
+    if (e.path().parent_path().filename() != "tables") continue;
+    const std::filesystem::path other = ranks / std::filesystem::relative(e.path(), plain);
+    EXPECT_EQ(read(e.path()), read(other)) << other;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
+  for (const std::string t : {"suite_ecdf.csv", "suite_problems.csv", "suite_peak_force.csv"})
+    EXPECT_EQ(read(plain / "tables" / t), read(ranks / "tables" / t)) << t;
+  std::filesystem::remove_all(plain);
+  std::filesystem::remove_all(ranks);
 }
 
 }  // namespace
