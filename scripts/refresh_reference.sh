@@ -10,6 +10,7 @@
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
 #   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv
+#   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
 # files were made with; review the result with `git diff --stat results/` before
@@ -24,6 +25,8 @@ case "${1:-}" in
   python) bash scripts/python_compare.sh --out results/python --force ;;
   fronts) build/auvtune front --controller smc --objectives itae,effort --tuner nsga2 --budget 2000 --seed 1 \
             --threads 2 --out results/fronts/smc_itae_effort_nsga2 --force ;;
+  tournament_realistic) build/auvtune compare --suite realistic --instance 1 --seeds 5 --budget 2000 \
+            --out results/suite_realistic --force ;;
   suite_*) bash scripts/suite_reference.sh "${1#suite_}" --out "suites/${1#suite_}_reference.csv" ;;
-  *) sed -n '2,17p' "$0" >&2; exit 2 ;;
+  *) sed -n '2,18p' "$0" >&2; exit 2 ;;
 esac

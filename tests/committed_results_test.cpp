@@ -2,14 +2,18 @@
 // the reproduction's parameter sets (results/reproduction/sets.csv, params/*.json) give
 // their committed ITAE sums, and every finished run of the committed tournament
 // (results/compare/runs/**/summary.json) gives its best_cost at its best_theta, and every
-// point of the committed front (results/fronts/*/front.csv) its two values.
+// point of the committed front (results/fronts/*/front.csv) its two values; every run of a
+// committed suite tournament (results/suite_*/) its best_cost, within the thrust envelope.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "closed_loop/controller_family.hpp"
 #include "objectives/auv_multi_objective.hpp"
+#include "objectives/auv_objective.hpp"
+#include "problems/problem.hpp"
 #include "support/atomic_file.hpp"
 #include "support/csv.hpp"
 
@@ -95,6 +99,38 @@ TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {
     EXPECT_EQ(got.objective, j.at("best_cost").get<double>()) << e.path();
     ++checked;
   }
+  EXPECT_GE(checked, 100);
+}
+
+// The committed suite tournaments (results/suite_<suite>/problems/<p>/instance-<k>/runs):
+// every finished run's best θ gives its best_cost on its (problem, instance), and — traced
+// sample by sample — never applies more than the problem's thrust envelope.
+TEST(CommittedResults, SuiteTournamentRunsResimulateAndStayInTheEnvelope) {
+  int checked = 0;
+  for (const auto& suite : fs::directory_iterator(kResults)) {
+    if (suite.path().filename().string().rfind("suite_", 0) != 0) continue;
+    for (const auto& e : fs::recursive_directory_iterator(suite.path() / "problems")) {
+      if (e.path().filename() != "summary.json") continue;
+      const nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
+      const Problem p = make_problem(j.at("problem").get<std::string>(), j.at("instance").get<int>());
+      ASSERT_EQ(j.at("horizon_s").get<double>(), p.scenario.horizon_s) << e.path();
+      const AuvObjective objective(p.family, p.scenario, {}, p.objective);
+      const Eigen::VectorXd theta = to_vector(j.at("best_theta"));
+      EXPECT_EQ(objective.evaluate(theta), j.at("best_cost").get<double>()) << e.path();
+      const Vec3<double> limit = p.scenario.disturbance.tau_max;
+      Trace trace;
+      simulate(p.family, p.scenario, theta, &trace, 1);
+      double peak = 0.0;
+      for (const TraceRow& row : trace)
+        for (int c = 0; c < 3; ++c) {
+          if (limit[c] > 0.0) EXPECT_LE(std::abs(row.tau[c]), limit[c]) << e.path() << " t = " << row.t_s;
+          peak = std::max(peak, std::abs(row.tau[c]));
+        }
+      EXPECT_GT(peak, 0.0) << e.path();
+      ++checked;
+    }
+  }
+  if (checked == 0) GTEST_SKIP() << "no committed suite tournament";
   EXPECT_GE(checked, 100);
 }
 
