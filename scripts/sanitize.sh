@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tests=(plant_test rollout_test lanes_test batch_rollout_test fuzzy_scheduler_test fsmc_test
        control_sampling_test problems_test tuners_evaluation_budget_test pso_test random_search_test
-       streaming_trace_test)
+       streaming_trace_test early_abandoning_test)
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DAUVTUNE_BUILD_BENCHMARKS=OFF \
