@@ -113,7 +113,7 @@ auvtune_layer(problems SOURCES problems/problem.cpp problems/reference_value.cpp
 auvtune_layer(experiments
   SOURCES experiments/tuning_run.cpp experiments/trace_recorder.cpp experiments/compare_plan.cpp experiments/compare_runner.cpp
           experiments/reproduce_run.cpp experiments/parameters_io.cpp experiments/run_store.cpp
-          experiments/landscape_slice.cpp experiments/front_run.cpp
+          experiments/landscape_slice.cpp experiments/peak_force.cpp experiments/front_run.cpp
   DEPS auvtune_problems nlohmann_json::nlohmann_json)
 target_compile_definitions(auvtune_experiments PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
 if(MPI_CXX_FOUND)

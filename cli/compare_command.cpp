@@ -13,6 +13,7 @@
 
 #include "cli/cli.hpp"
 #include "experiments/landscape_slice.hpp"
+#include "experiments/peak_force.hpp"
 #include "support/atomic_file.hpp"
 #include "support/dir_lock.hpp"
 #include "support/format.hpp"
@@ -292,6 +293,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (mpi.rank() != 0) continue;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - problem_start).count();
     append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
+    write_peak_forces(c);  // an experiment: before the report
     ReportSetup quiet_setup = setup;
     quiet_setup.quiet = true;
     build_report(c, quiet_setup);
@@ -414,6 +416,7 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
   if (!o.report_only) append_session(config, started, elapsed, static_cast<int>(pending.size()), execution);
   (void)executed;
   if (!o.report_only) write_landscape_slices(config, threads);  // an experiment: before the report
+  write_peak_forces(config);  // one rollout per (controller, tuner): also for --report-only
   ReportSetup setup;
   setup.execution = execution;
   setup.threads = threads;

@@ -1,7 +1,6 @@
 #include "reports/compare_report.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,7 +15,6 @@
 #include <vector>
 
 #include "support/atomic_file.hpp"
-#include "closed_loop/controller_family.hpp"
 #include "reports/compare_stats.hpp"
 #include "reports/gnuplot.hpp"
 #include "experiments/landscape_slice.hpp"
@@ -552,40 +550,6 @@ Ranking rank_tuners(const std::vector<TunerData>& tuners, int seed_count) {
 // =======================================================================================
 // (c) Writing: tables, IOHprofiler logs, plots, markdown
 
-// The applied force of each tuner's best run (lowest validated cost): its best θ simulated
-// again with every index (IndexScope::kStages: τ after saturation at every RK4 stage, not
-// only at the samples) on the tournament's scenario — on each scenario of a set, keeping the
-// largest peak — against the scenario's thrust envelope (0: none).
-struct PeakForce {
-  std::string tuner;
-  int seed = 0;
-  double validated = 0.0;
-  std::array<double, 3> peak = {0.0, 0.0, 0.0};  // surge N, sway N, yaw N·m
-  bool nonfinite = false;
-};
-
-std::vector<PeakForce> peak_forces(const CompareConfig& config, const ControllerRuns& c) {
-  const std::vector<Scenario> scenarios =
-      config.objective.scenario_set.empty() ? std::vector<Scenario>{config.scenario} : config.objective.scenario_set;
-  std::vector<PeakForce> out;
-  for (const TunerData& t : c.tuners) {
-    const RunRecord* best = nullptr;
-    for (const RunRecord* r : t.ok())
-      if (!r->best_theta.empty() && (best == nullptr || r->validated_mean < best->validated_mean)) best = r;
-    if (best == nullptr) continue;
-    PeakForce p{t.name, best->spec.seed, best->validated_mean, {0.0, 0.0, 0.0}, false};
-    const Eigen::VectorXd theta =
-        Eigen::Map<const Eigen::VectorXd>(best->best_theta.data(), static_cast<Eigen::Index>(best->best_theta.size()));
-    for (const Scenario& s : scenarios) {
-      const Indices<double> r = simulate(c.family, s, theta, nullptr, 1, IndexScope::kStages);
-      p.nonfinite = p.nonfinite || r.nonfinite;
-      for (int k = 0; k < 3; ++k) p.peak[static_cast<size_t>(k)] = std::max(p.peak[static_cast<size_t>(k)], r.peak_abs_tau[k]);
-    }
-    out.push_back(p);
-  }
-  return out;
-}
-
 std::string markdown_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -695,34 +659,24 @@ void write_summary_markdown(std::ostream& md, const std::vector<TunerData>& tune
   md << "\n\n";
 }
 
-// tables/peak_force_<c>.csv: each tuner's best run, its peak applied force per channel and
-// whether it stays within the envelope.
-void write_peak_force_table(const ControllerFiles& files, const std::vector<PeakForce>& peaks, const Vec3<double>& limit) {
-  std::ostringstream os;
-  os << "tuner,seed,validated_mean,peak_surge_N,peak_sway_N,peak_yaw_Nm,limit_surge_N,limit_sway_N,limit_yaw_Nm,"
-        "within_limits,nonfinite\n";
-  for (const PeakForce& p : peaks) {
-    bool within = true;
-    for (int k = 0; k < 3; ++k) within = within && (limit[k] <= 0.0 || p.peak[static_cast<size_t>(k)] <= limit[k]);
-    os << p.tuner << ',' << p.seed << ',' << cell(p.validated);
-    for (double x : p.peak) os << ',' << cell(x);
-    for (int k = 0; k < 3; ++k) os << ',' << (limit[k] > 0.0 ? cell(limit[k]) : std::string());
-    os << ',' << (within ? 1 : 0) << ',' << (p.nonfinite ? 1 : 0) << '\n';
-  }
-  write_file_atomically(files.table("peak_force"), os.str());
-}
-
-void write_peak_force_markdown(std::ostream& md, const std::string& controller, const std::vector<PeakForce>& peaks,
-                               const Vec3<double>& limit) {
-  if (peaks.empty()) return;
-  auto envelope = [&](int k) { return limit[k] > 0.0 ? fmt(limit[k], 4) : std::string("none"); };
+// The peak applied force of each tuner's best run, from tables/peak_force_<c>.csv
+// (experiments/peak_force.hpp wrote it; this report only reads it).
+void write_peak_force_markdown(std::ostream& md, const ControllerFiles& files) {
+  if (!std::filesystem::exists(files.table("peak_force"))) return;
+  const CsvTable t = CsvTable::read(files.table("peak_force"));
+  if (t.size() == 0) return;
+  auto envelope = [&](const char* column) {
+    return t.cell(0, column).empty() ? std::string("none") : fmt(t.number(0, column), 4);
+  };
   md << "Peak applied force of each tuner's best run (lowest validated cost), its θ simulated again with the force "
         "taken at every evaluation point of the law (every RK4 stage), after saturation; envelope "
-     << envelope(0) << " N surge / " << envelope(1) << " N sway / " << envelope(2) << " N·m yaw (`tables/peak_force_"
-     << controller << ".csv`):\n\n| tuner | seed | validated | peak surge N | peak sway N | peak yaw N·m |\n|---|---|---|---|---|---|\n";
-  for (const PeakForce& p : peaks)
-    md << "| " << markdown_escape(p.tuner) << " | " << p.seed << " | " << fmt(p.validated) << " | " << fmt(p.peak[0], 4)
-       << " | " << fmt(p.peak[1], 4) << " | " << fmt(p.peak[2], 4) << " |\n";
+     << envelope("limit_surge_N") << " N surge / " << envelope("limit_sway_N") << " N sway / " << envelope("limit_yaw_Nm")
+     << " N·m yaw (`tables/peak_force_" << files.name
+     << ".csv`):\n\n| tuner | seed | validated | peak surge N | peak sway N | peak yaw N·m |\n|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < t.size(); ++r)
+    md << "| " << markdown_escape(t.cell(r, "tuner")) << " | " << t.cell(r, "seed") << " | "
+       << fmt(t.number(r, "validated_mean")) << " | " << fmt(t.number(r, "peak_surge_N"), 4) << " | "
+       << fmt(t.number(r, "peak_sway_N"), 4) << " | " << fmt(t.number(r, "peak_yaw_Nm"), 4) << " |\n";
   md << '\n';
 }
 
@@ -1069,9 +1023,7 @@ ControllerReport build_controller_report(const CompareConfig& config, const Repo
   write_ranking_tables(files, tuners, ranking);
   write_ranking_markdown(md, rep.runs.name, tuners, summaries, ranking);
 
-  const std::vector<PeakForce> peaks = peak_forces(config, rep.runs);
-  write_peak_force_table(files, peaks, config.scenario.disturbance.tau_max);
-  write_peak_force_markdown(md, rep.runs.name, peaks, config.scenario.disturbance.tau_max);
+  write_peak_force_markdown(md, files);
 
   rep.slice = load_slice(files);
   write_ioh(config, rep.runs);
