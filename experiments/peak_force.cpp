@@ -2,18 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <sstream>
 
 #include "support/atomic_file.hpp"
 #include "support/format.hpp"
 
 namespace auvtune {
-namespace {
-
-std::string cell(double x) { return std::isfinite(x) ? format_double(x) : (std::isnan(x) ? "" : "inf"); }
-
-}  // namespace
 
 void write_peak_forces(const CompareConfig& config) {
   const std::vector<Scenario> scenarios =
@@ -44,9 +38,9 @@ void write_peak_forces(const CompareConfig& config) {
       }
       bool within = true;
       for (int k = 0; k < 3; ++k) within = within && (limit[k] <= 0.0 || peak[static_cast<size_t>(k)] <= limit[k]);
-      os << tuner << ',' << best->spec.seed << ',' << cell(best->validated_mean);
-      for (double x : peak) os << ',' << cell(x);
-      for (int k = 0; k < 3; ++k) os << ',' << (limit[k] > 0.0 ? cell(limit[k]) : std::string());
+      os << tuner << ',' << best->spec.seed << ',' << format_cell(best->validated_mean);
+      for (double x : peak) os << ',' << format_cell(x);
+      for (int k = 0; k < 3; ++k) os << ',' << (limit[k] > 0.0 ? format_cell(limit[k]) : std::string());
       os << ',' << (within ? 1 : 0) << ',' << (nonfinite ? 1 : 0) << '\n';
     }
     write_file_atomically(config.out_dir / "tables" / ("peak_force_" + family_name(family) + ".csv"), os.str());

@@ -12,10 +12,7 @@ EvaluationBroker::EvaluationBroker(int members, std::chrono::microseconds max_wa
 
 void EvaluationBroker::Member::evaluate(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
                                         std::vector<double>* values, std::vector<std::vector<double>>* parts) {
-  if (!active_) {
-    broker_->change_active(+1);
-    active_ = true;
-  }
+  activate();
   Request request{&objective, &points, values, parts, nullptr, nullptr, nullptr};
   broker_->submit(&request);
 }
@@ -23,12 +20,15 @@ void EvaluationBroker::Member::evaluate(const Objective& objective, const std::v
 void EvaluationBroker::Member::evaluate_bounded(const Objective& objective, const std::vector<Eigen::VectorXd>& points,
                                                 const std::vector<double>& abandon_above, std::vector<double>* values,
                                                 std::vector<char>* abandoned) {
-  if (!active_) {
-    broker_->change_active(+1);
-    active_ = true;
-  }
+  activate();
   Request request{&objective, &points, values, nullptr, &abandon_above, abandoned, nullptr};
   broker_->submit(&request);
+}
+
+void EvaluationBroker::Member::activate() {
+  if (active_) return;
+  broker_->change_active(+1);
+  active_ = true;
 }
 
 void EvaluationBroker::Member::pause() {

@@ -67,6 +67,7 @@ class EvaluationBroker {
     void pause();
 
    private:
+    void activate();  // a paused member is counted again (its next request is due)
     EvaluationBroker* broker_;
     bool active_ = true;
   };
