@@ -9,8 +9,12 @@
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
-#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv
+#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv, then
+#                                               # lowered to the best run of results/suite_NAME where that is lower
+#   scripts/refresh_reference.sh suite_paper    # the best runs of results/compare (the nominal problem) → suites/paper_reference.csv
+#   scripts/refresh_reference.sh suite_robust   # the best runs of results/suite_robust → suites/robust_reference.csv
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
+#   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
 # files were made with; review the result with `git diff --stat results/` before
@@ -27,6 +31,17 @@ case "${1:-}" in
             --threads 2 --out results/fronts/smc_itae_effort_nsga2 --force ;;
   tournament_realistic) build/auvtune compare --suite realistic --instance 1 --seeds 5 --budget 2000 \
             --out results/suite_realistic --force ;;
-  suite_*) bash scripts/suite_reference.sh "${1#suite_}" --out "suites/${1#suite_}_reference.csv" ;;
-  *) sed -n '2,18p' "$0" >&2; exit 2 ;;
+  tournament_robust) build/auvtune compare --suite robust --instance 1 --seeds 5 --budget 2000 \
+            --out results/suite_robust --force ;;
+  # The paper suite's instance 1 is the nominal problem of the committed tournament, and a
+  # robust evaluation costs 4 rollouts: their f_ref are the best runs of those tournaments.
+  suite_paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv ;;
+  suite_robust) python3 scripts/reference_from_runs.py results/suite_robust --out suites/robust_reference.csv ;;
+  suite_*) name="${1#suite_}"
+           bash scripts/suite_reference.sh "$name" --out "suites/${name}_reference.csv"
+           if [ -d "results/suite_$name" ]; then
+             python3 scripts/reference_from_runs.py "results/suite_$name" --merge "suites/${name}_reference.csv" \
+               --out "suites/${name}_reference.csv"
+           fi ;;
+  *) sed -n '2,21p' "$0" >&2; exit 2 ;;
 esac

@@ -8,6 +8,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "closed_loop/controller_family.hpp"
@@ -104,7 +107,8 @@ TEST(CommittedResults, TournamentRunsResimulateToTheirBestCost) {
 
 // The committed suite tournaments (results/suite_<suite>/problems/<p>/instance-<k>/runs):
 // every finished run's best θ gives its best_cost on its (problem, instance), and — traced
-// sample by sample — never applies more than the problem's thrust envelope.
+// sample by sample on each of the instance's scenarios — never applies more than the
+// problem's thrust envelope.
 TEST(CommittedResults, SuiteTournamentRunsResimulateAndStayInTheEnvelope) {
   int checked = 0;
   for (const auto& suite : fs::directory_iterator(kResults)) {
@@ -117,21 +121,75 @@ TEST(CommittedResults, SuiteTournamentRunsResimulateAndStayInTheEnvelope) {
       const AuvObjective objective(p.family, p.scenario, {}, p.objective);
       const Eigen::VectorXd theta = to_vector(j.at("best_theta"));
       EXPECT_EQ(objective.evaluate(theta), j.at("best_cost").get<double>()) << e.path();
-      const Vec3<double> limit = p.scenario.disturbance.tau_max;
-      Trace trace;
-      simulate(p.family, p.scenario, theta, &trace, 1);
-      double peak = 0.0;
-      for (const TraceRow& row : trace)
-        for (int c = 0; c < 3; ++c) {
-          if (limit[c] > 0.0) EXPECT_LE(std::abs(row.tau[c]), limit[c]) << e.path() << " t = " << row.t_s;
-          peak = std::max(peak, std::abs(row.tau[c]));
-        }
-      EXPECT_GT(peak, 0.0) << e.path();
+      // A set problem (robust) is checked on each of its K scenarios.
+      const std::vector<Scenario> scenarios =
+          p.objective.scenario_set.empty() ? std::vector<Scenario>{p.scenario} : p.objective.scenario_set;
+      for (const Scenario& scenario : scenarios) {
+        const Vec3<double> limit = scenario.disturbance.tau_max;
+        ASSERT_GT(limit.minCoeff(), 0.0) << e.path() << ": a suite tournament without a thrust envelope";
+        Trace trace;
+        simulate(p.family, scenario, theta, &trace, 1);
+        double peak = 0.0;
+        for (const TraceRow& row : trace)
+          for (int c = 0; c < 3; ++c) {
+            EXPECT_LE(std::abs(row.tau[c]), limit[c]) << e.path() << " t = " << row.t_s;
+            peak = std::max(peak, std::abs(row.tau[c]));
+          }
+        EXPECT_GT(peak, 0.0) << e.path();
+      }
       ++checked;
     }
   }
   if (checked == 0) GTEST_SKIP() << "no committed suite tournament";
   EXPECT_GE(checked, 100);
+}
+
+// The committed reference values (suites/<suite>_reference.csv) are the best *known*
+// values: no committed run of a suite tournament — nor, for `paper` instance 1 (the nominal
+// problem, bit for bit), of the plain tournament in results/compare — is below its f_ref,
+// and a row that names a committed run (scripts/reference_from_runs.py) re-simulates that
+// run's best θ on the row's (problem, instance) to f_ref exactly.
+TEST(CommittedResults, ReferenceValuesAreTheBestKnownAndTheNamedRunsResimulate) {
+  const fs::path root = fs::path(AUVTUNE_TEST_SOURCE_DIR);
+  std::map<std::pair<std::string, int>, double> f_ref;
+  int named = 0;
+  for (const auto& e : fs::directory_iterator(root / "suites")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() < 14 || name.substr(name.size() - 14) != "_reference.csv") continue;
+    const CsvTable rows = CsvTable::read(e.path());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (!rows.cell(r, "overrides").empty()) continue;
+      const std::string id = rows.cell(r, "problem");
+      const int instance = static_cast<int>(rows.number(r, "instance"));
+      f_ref[{id, instance}] = rows.number(r, "f_ref");
+      const std::string how = rows.cell(r, "tuner");
+      const std::size_t at = how.find("results/");
+      if (at == std::string::npos) continue;
+      const std::string dir = how.substr(at, how.find(':', at) - at);
+      const nlohmann::json j = nlohmann::json::parse(read_file(root / dir / "summary.json"));
+      const Problem p = make_problem(id, instance);
+      const AuvObjective objective(p.family, p.scenario, {}, p.objective);
+      EXPECT_EQ(objective.evaluate(to_vector(j.at("best_theta"))), rows.number(r, "f_ref")) << e.path() << " " << dir;
+      ++named;
+    }
+  }
+  ASSERT_FALSE(f_ref.empty());
+  EXPECT_GE(named, 4);
+  int compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kResults)) {
+    if (e.path().filename() != "summary.json" || e.path().string().find("/runs/") == std::string::npos) continue;
+    const nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
+    if (!j.contains("best_cost") || !j.contains("controller")) continue;
+    std::pair<std::string, int> key;
+    if (j.contains("problem")) key = {j.at("problem").get<std::string>(), j.at("instance").get<int>()};
+    else if (e.path().string().find("/results/compare/") != std::string::npos) key = {"paper/" + j.at("controller").get<std::string>(), 1};
+    else continue;
+    const auto it = f_ref.find(key);
+    if (it == f_ref.end()) continue;
+    EXPECT_GE(j.at("best_cost").get<double>(), it->second) << e.path() << ": a committed run below f_ref";
+    ++compared;
+  }
+  EXPECT_GE(compared, 400);
 }
 
 // Each committed front run (auvtune front, nominal scenario): every front point and every

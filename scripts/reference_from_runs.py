@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Reference values f_ref from the runs of a committed tournament.
+
+For every (problem, instance) that the runs under RESULTS cover, the lowest best_cost of
+any run, written in the format of suites/<suite>_reference.csv (problem, instance,
+overrides, f_ref, tuner, budget, seed, date, status). The tuner column names the run's
+directory, so a test can re-simulate it. Runs of a suite tournament (compare --suite /
+--problem) carry their problem id and instance; runs of a plain `compare` on the paper
+scenario carry neither, and --plain-as paper maps controller c to paper/c instance 1
+(the nominal problem; the committed-results test checks the bits).
+
+With --merge FILE, a row of FILE is kept where it is below the runs' best (on a tie the
+row naming the run wins; rows of FILE for pairs the runs do not cover are kept as they are).
+
+    scripts/reference_from_runs.py results/suite_robust [--merge suites/robust_reference.csv] [--out FILE]
+    scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv
+
+Writes to a new runs/reference-from-runs-<UTC time>.csv unless --out is given; never
+edits FILE in place unless it is also --out.
+"""
+import argparse
+import csv
+import datetime
+import json
+import os
+import sys
+
+HEADER = ["problem", "instance", "overrides", "f_ref", "tuner", "budget", "seed", "date", "status"]
+
+
+def fail(message):
+    print("reference_from_runs.py: " + message, file=sys.stderr)
+    sys.exit(2)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results")
+    ap.add_argument("--plain-as", choices=["paper"], help="map plain compare runs (paper scenario) to paper/<c> instance 1")
+    ap.add_argument("--merge", help="an existing reference file whose lower rows are kept")
+    ap.add_argument("--status", default="final", choices=["final", "provisional"])
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    if not os.path.isdir(a.results):
+        fail(f"'{a.results}' is not a directory")
+
+    best = {}     # (problem, instance) -> (cost, summary, directory)
+    tuners, seeds = {}, {}
+    for root, _, files in os.walk(a.results):
+        if "summary.json" not in files:
+            continue
+        with open(os.path.join(root, "summary.json")) as f:
+            s = json.load(f)
+        if "problem" in s:
+            key = (s["problem"], int(s["instance"]))
+        elif a.plain_as == "paper":
+            if s.get("scenario") != "paper" or s.get("horizon_s") != 40.0 or s.get("step_s") != 0.001:
+                fail(f"{root}: not the nominal paper scenario (scenario {s.get('scenario')}, horizon {s.get('horizon_s')})")
+            key = ("paper/" + s["controller"], 1)
+        else:
+            fail(f"{root}: a run without a problem id (a plain compare run): give --plain-as paper")
+        tuners.setdefault(key, set()).add(s["tuner"])
+        seeds.setdefault(key, set()).add(int(s["seed"]))
+        cost = float(s["best_cost"])
+        if key not in best or cost < best[key][0]:
+            best[key] = (cost, s, os.path.relpath(root))
+    if not best:
+        fail(f"no runs (summary.json) under '{a.results}'")
+
+    today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
+    rows = {}
+    for key, (cost, s, where) in best.items():
+        budgets = s["budget"]
+        text = (f"{s['tuner']} (best run of the committed tournament {where}: "
+                f"{len(tuners[key])} tuners with seeds {min(seeds[key])}-{max(seeds[key])} at budget {budgets})")
+        if "," in text or ";" in text:
+            fail(f"{where}: a comma or semicolon in '{text}'")
+        rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(budgets), str(s["seed"]), today, a.status]
+    if a.merge:
+        with open(a.merge, newline="") as f:
+            for r in csv.DictReader(f):
+                if r["overrides"]:
+                    fail(f"{a.merge}: row {r['problem']} {r['instance']} has overrides; merge handles the problems as defined")
+                key = (r["problem"], int(r["instance"]))
+                if key not in rows or float(r["f_ref"]) < float(rows[key][3]):
+                    rows[key] = [r[h] for h in HEADER]
+
+    out = a.out
+    if not out:
+        os.makedirs("runs", exist_ok=True)
+        out = "runs/reference-from-runs-" + datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ") + ".csv"
+    tmp = out + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(HEADER)
+        for key in sorted(rows, key=lambda k: (k[0].split("/")[0], ["smc", "sta", "fsmc", "pid"].index(k[0].split("/")[1])
+                                               if k[0].split("/")[1] in ("smc", "sta", "fsmc", "pid") else 9, k[1])):
+            w.writerow(rows[key])
+    os.replace(tmp, out)
+    print("wrote " + out)
+
+
+if __name__ == "__main__":
+    main()
