@@ -187,7 +187,7 @@ CompareConfig make_config(const CompareOptions& o, const CLI::App& cmd) {
 // DIR/problems/<suite>_<family>/instance-<k>, then the suite report (reports/suite_report.hpp).
 void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
   if (!o.suite.empty() && !o.problem.empty()) throw std::invalid_argument("--suite and --problem exclude each other");
-  for (const char* other : {"--controllers", "--scenario", "--include", "--report-only"})
+  for (const char* other : {"--controllers", "--scenario", "--include"})
     if (cmd.count(other))
       throw std::invalid_argument(std::string(other) + " does not go with " + (o.suite.empty() ? "--problem" : "--suite") +
                                   " (the problems give the controllers and scenarios)");
@@ -235,7 +235,9 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
   const bool on_ranks = mpi.size() > 1 || mpi_launched();
   std::unique_ptr<DirectoryLock> lock;
   if (suite.out_dir.empty()) {
-    if (o.resume) throw std::invalid_argument("--resume needs --out DIR, the directory of the tournament");
+    if (o.resume || o.report_only)
+      throw std::invalid_argument(std::string(o.resume ? "--resume" : "--report-only") +
+                                  " needs --out DIR, the directory of the tournament");
     if (o.force) throw std::invalid_argument("--force needs --out DIR, the directory to replace");
     std::string dir;
     if (mpi.rank() == 0) dir = claim_default_output_dir("compare").string();
@@ -246,7 +248,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (mpi.rank() == 0) {
       std::filesystem::create_directories(suite.out_dir);
       lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
-      check_output_dir(suite.out_dir, o.resume, o.force);
+      check_output_dir(suite.out_dir, o.resume || o.report_only, o.force);
       if (o.force) remove_owned_entries(suite.out_dir, kCompareOutputs);
     }
     mpi.barrier();
@@ -255,7 +257,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     const std::string family = family_name(c.controllers.front());
     c.out_dir = suite.out_dir / "problems" / (c.problem.substr(0, c.problem.find('/')) + "_" + family) /
                 ("instance-" + std::to_string(c.instance));
-    if (o.resume) check_tournament(c);  // a --resume with other settings: exit 2 before any run
+    if (o.resume || o.report_only) check_tournament(c);  // other settings: exit 2 before any run
   }
   ReportSetup setup;
   const int runs_per_worker = runs_per_worker_of(o, cmd);
@@ -270,7 +272,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (mpi.rank() == 0) std::filesystem::create_directories(c.out_dir);
     const std::vector<RunSpec> plan = plan_runs(c);
     planned += static_cast<int>(plan.size());
-    if (mpi.rank() == 0)
+    if (mpi.rank() == 0 && !o.report_only)
       for (const RunSpec& r : plan) StagedDirectory::remove_leftovers(run_dir(c, r));
     mpi.barrier();  // leftovers gone before any rank reads the run states
     std::vector<RunSpec> pending;
@@ -278,12 +280,15 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
       std::string unreadable;
       if (run_state(c, r, &unreadable) != RunState::kFinished) pending.push_back(r);
     }
-    if (mpi.rank() == 0) write_tournament(c);
+    if (mpi.rank() == 0 && !o.report_only) write_tournament(c);
     if (!o.quiet && mpi.rank() == 0)
       std::cerr << "compare: " << c.problem << " instance " << c.instance << ": " << plan.size() << " runs, "
-                << pending.size() << " to run; f_ref "
+                << pending.size() << (o.report_only ? " not finished (--report-only: none are run)" : " to run")
+                << "; f_ref "
                 << (c.f_ref ? format_double(*c.f_ref) : std::string("missing (targets from the best found)")) << "\n";
-    if (on_ranks) {
+    if (o.report_only) {
+      // nothing runs, nothing is appended to wall/sessions.csv: the report is rebuilt from disk
+    } else if (on_ranks) {
       mpi.barrier();  // every rank has computed `pending` before anyone writes
       run_on_ranks(c, pending, mpi, o.quiet || mpi.rank() != 0);
       mpi.barrier();
@@ -292,7 +297,7 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     }
     if (mpi.rank() != 0) continue;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - problem_start).count();
-    append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
+    if (!o.report_only) append_session(c, started, elapsed, static_cast<int>(pending.size()), setup.execution);
     write_peak_forces(c);  // an experiment: before the report
     ReportSetup quiet_setup = setup;
     quiet_setup.quiet = true;
@@ -315,6 +320,9 @@ void run_compare(const CompareOptions& o, const CLI::App& cmd) {
     run_worker_job(std::cin);
     return;
   }
+  if (o.report_only && (o.force || o.resume))
+    throw std::invalid_argument(std::string("--report-only does not go with ") + (o.force ? "--force" : "--resume") +
+                                " (it runs nothing and removes nothing)");
   if (!o.suite.empty() || !o.problem.empty()) {
     run_suite_compare(o, cmd);
     return;

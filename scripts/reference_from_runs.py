@@ -9,11 +9,17 @@ directory, so a test can re-simulate it. Runs of a suite tournament (compare --s
 scenario carry neither, and --plain-as paper maps controller c to paper/c instance 1
 (the nominal problem; the committed-results test checks the bits).
 
+With --on SUITE, every run's best θ is evaluated on SUITE/<family> at the run's instance
+instead (`auvtune simulate --problem`; the binary is $AUVTUNE, default build/auvtune): a
+suite whose objective differs from the runs' one on the same scenarios — realistic_effort
+against the realistic tournament — gets the best of the θ that tournament found.
+
 With --merge FILE, a row of FILE is kept where it is below the runs' best (on a tie the
 row naming the run wins; rows of FILE for pairs the runs do not cover are kept as they are).
 
     scripts/reference_from_runs.py results/suite_robust [--merge suites/robust_reference.csv] [--out FILE]
     scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv
+    scripts/reference_from_runs.py results/suite_realistic --on realistic_effort --merge suites/realistic_effort_reference.csv
 
 Writes to a new runs/reference-from-runs-<UTC time>.csv unless --out is given; never
 edits FILE in place unless it is also --out.
@@ -23,6 +29,7 @@ import csv
 import datetime
 import json
 import os
+import subprocess
 import sys
 
 HEADER = ["problem", "instance", "overrides", "f_ref", "tuner", "budget", "seed", "date", "status"]
@@ -33,10 +40,21 @@ def fail(message):
     sys.exit(2)
 
 
+def evaluate(key, summary):
+    """The objective of `summary`'s best theta on problem key = (id, instance)."""
+    binary = os.environ.get("AUVTUNE", "build/auvtune")
+    r = subprocess.run([binary, "simulate", "--problem", key[0], "--instance", str(key[1]), "--params", summary, "--json"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"{binary} simulate --problem {key[0]} --params {summary}: {r.stderr.strip()}")
+    return float(json.loads(r.stdout)["problem_objective"]["value"])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results")
     ap.add_argument("--plain-as", choices=["paper"], help="map plain compare runs (paper scenario) to paper/<c> instance 1")
+    ap.add_argument("--on", help="evaluate every run's best theta on this suite's problem of the same family and instance")
     ap.add_argument("--merge", help="an existing reference file whose lower rows are kept")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
     ap.add_argument("--out")
@@ -62,6 +80,11 @@ def main():
         tuners.setdefault(key, set()).add(s["tuner"])
         seeds.setdefault(key, set()).add(int(s["seed"]))
         cost = float(s["best_cost"])
+        if a.on:
+            key = (a.on + "/" + key[0].split("/")[1], key[1])
+            tuners.setdefault(key, set()).add(s["tuner"])
+            seeds.setdefault(key, set()).add(int(s["seed"]))
+            cost = evaluate(key, os.path.join(root, "summary.json"))
         if key not in best or cost < best[key][0]:
             best[key] = (cost, s, os.path.relpath(root))
     if not best:
@@ -71,8 +94,11 @@ def main():
     rows = {}
     for key, (cost, s, where) in best.items():
         budgets = s["budget"]
-        text = (f"{s['tuner']} (best run of the committed tournament {where}: "
-                f"{len(tuners[key])} tuners with seeds {min(seeds[key])}-{max(seeds[key])} at budget {budgets})")
+        seeds_text = f"seed {min(seeds[key])}" if len(seeds[key]) == 1 else f"seeds {min(seeds[key])}-{max(seeds[key])}"
+        what = f"{len(tuners[key])} tuner(s) with {seeds_text} at budget {budgets}"
+        text = f"{s['tuner']} (best run of {where}: {what})"
+        if a.on:
+            text = f"{s['tuner']} on {s['problem']} (its best theta evaluated here - the lowest of {where}: {what})"
         if "," in text or ";" in text:
             fail(f"{where}: a comma or semicolon in '{text}'")
         rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(budgets), str(s["seed"]), today, a.status]

@@ -204,6 +204,42 @@ TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromR
   std::filesystem::remove(ref);
 }
 
+// `compare --problem … --report-only` rebuilds the reports from disk: new targets from a
+// changed reference file, no run, no session appended; with --force or --resume: exit 2.
+TEST(SuiteCompare, ReportOnlyRebuildsTheTablesFromDiskAndRunsNothing) {
+  const std::filesystem::path dir = scratch("report_only");
+  const std::filesystem::path ref = scratch("report_only_reference.csv");
+  const auto write_ref = [&](const std::string& f_ref) {
+    std::ofstream out(ref);
+    out << "problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n"
+        << "realistic/pid,1,simulation.horizon=0.5," << f_ref << ",test,1,1,2000-01-01,provisional\n";
+  };
+  write_ref("0.05");
+  const std::string base = "compare --problem realistic/pid --seeds 1 --budget 6 --horizon 0.5 --tuners random_search "
+                           "--threads 1 --quiet --no-plots --reference " + ref.string() + " --out " + dir.string();
+  CliRun r = run(base);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::filesystem::path instance = dir / "problems" / "realistic_pid" / "instance-1";
+  const std::filesystem::path targets = instance / "tables" / "targets_pid.csv";
+  const std::string sessions = read(instance / "wall" / "sessions.csv");
+  const std::string summary = read(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json");
+  EXPECT_NE(read(targets).find(",0.055"), std::string::npos) << read(targets);
+  write_ref("0.07");
+  r = run(base + " --report-only");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(read(targets).find(",0.077"), std::string::npos) << read(targets);
+  EXPECT_EQ(read(instance / "wall" / "sessions.csv"), sessions);
+  EXPECT_EQ(read(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json"), summary);
+  for (const std::string other : {"--force", "--resume"}) {
+    r = run(base + " --report-only " + other);
+    EXPECT_EQ(r.exit_code, 2) << other << ": " << r.output;
+    EXPECT_NE(r.output.find("--report-only does not go with " + other), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(std::filesystem::exists(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(ref);
+}
+
 // `--instance 1-2,4`: one tournament per instance, all in the one report; bad lists: exit 2.
 TEST(SuiteCompare, SeveralInstancesAreTournamentsOfTheirOwnInOneReport) {
   const std::filesystem::path dir = scratch("instances");
