@@ -31,6 +31,7 @@ import json
 import os
 import subprocess
 import sys
+import tomllib
 
 HEADER = ["problem", "instance", "overrides", "f_ref", "tuner", "budget", "seed", "date", "status"]
 
@@ -40,6 +41,28 @@ def fail(message):
     sys.exit(2)
 
 
+def base_of(suite):
+    """The suite whose instances are `suite`'s scenarios (its `base`, else itself)."""
+    path = os.path.join("suites", suite + ".toml")
+    if not os.path.exists(path):
+        fail(f"unknown suite '{suite}' (no {path})")
+    with open(path, "rb") as f:
+        t = tomllib.load(f)
+    if "objective" in t and t["objective"].get("set_size", 0) > 0:
+        return None  # a set problem: its instance k is a mean over other instances
+    return t.get("base", suite)
+
+
+def same_scenarios(run_suite, on_suite, where, skip):
+    """--on is meaningful only where instance k of both suites is the same scenario."""
+    a, b = base_of(run_suite), base_of(on_suite)
+    if a is None or b is None or a != b:
+        if skip:
+            return False
+        fail(f"{where}: a run of suite '{run_suite}', whose instances are not those of '{on_suite}'")
+    return True
+
+
 def evaluate(key, summary):
     """The objective of `summary`'s best theta on problem key = (id, instance)."""
     binary = os.environ.get("AUVTUNE", "build/auvtune")
@@ -47,7 +70,8 @@ def evaluate(key, summary):
                        capture_output=True, text=True)
     if r.returncode != 0:
         fail(f"{binary} simulate --problem {key[0]} --params {summary}: {r.stderr.strip()}")
-    return float(json.loads(r.stdout)["problem_objective"]["value"])
+    j = json.loads(r.stdout)
+    return float(j["problem_objective"]["value"] if "problem_objective" in j else j["objective"])  # the ITAE sum alone
 
 
 def main():
@@ -55,6 +79,8 @@ def main():
     ap.add_argument("results")
     ap.add_argument("--plain-as", choices=["paper"], help="map plain compare runs (paper scenario) to paper/<c> instance 1")
     ap.add_argument("--on", help="evaluate every run's best theta on this suite's problem of the same family and instance")
+    ap.add_argument("--skip-mismatched", action="store_true",
+                    help="with --on: leave out runs on other scenarios instead of refusing them")
     ap.add_argument("--merge", help="an existing reference file whose lower rows are kept")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
     ap.add_argument("--out")
@@ -77,17 +103,17 @@ def main():
             key = ("paper/" + s["controller"], 1)
         else:
             fail(f"{root}: a run without a problem id (a plain compare run): give --plain-as paper")
-        tuners.setdefault(key, set()).add(s["tuner"])
-        seeds.setdefault(key, set()).add(int(s["seed"]))
         cost = float(s["best_cost"])
         if a.on:
+            if not same_scenarios(key[0].split("/")[0], a.on, root, a.skip_mismatched):
+                continue
             key = (a.on + "/" + key[0].split("/")[1], key[1])
-            tuners.setdefault(key, set()).add(s["tuner"])
-            seeds.setdefault(key, set()).add(int(s["seed"]))
             cost = evaluate(key, os.path.join(root, "summary.json"))
+        tuners.setdefault(key, set()).add(s["tuner"])
+        seeds.setdefault(key, set()).add(int(s["seed"]))
         if key not in best or cost < best[key][0]:
             best[key] = (cost, s, os.path.relpath(root))
-    if not best:
+    if not best and not (a.skip_mismatched and a.merge):
         fail(f"no runs (summary.json) under '{a.results}'")
 
     today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
@@ -97,7 +123,7 @@ def main():
         seeds_text = f"seed {min(seeds[key])}" if len(seeds[key]) == 1 else f"seeds {min(seeds[key])}-{max(seeds[key])}"
         what = f"{len(tuners[key])} tuner(s) with {seeds_text} at budget {budgets}"
         text = f"{s['tuner']} (best run of {where}: {what})"
-        if a.on:
+        if a.on and s.get("problem") != key[0]:
             text = f"{s['tuner']} on {s['problem']} (its best theta evaluated here - the lowest of {where}: {what})"
         if "," in text or ";" in text:
             fail(f"{where}: a comma or semicolon in '{text}'")

@@ -10,7 +10,7 @@
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
 #   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv, then
-#                                               # lowered to the best run of results/suite_NAME where that is lower
+#                                               # lowered where a committed run's θ is better on it
 #   scripts/refresh_reference.sh suite_paper    # the best runs of results/compare (the nominal problem) → suites/paper_reference.csv
 #   scripts/refresh_reference.sh suite_robust   # the best runs of results/suite_robust → suites/robust_reference.csv
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
@@ -37,11 +37,23 @@ case "${1:-}" in
   # robust evaluation costs 4 rollouts: their f_ref are the best runs of those tournaments.
   suite_paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv ;;
   suite_robust) python3 scripts/reference_from_runs.py results/suite_robust --out suites/robust_reference.csv ;;
-  suite_*) name="${1#suite_}"
-           bash scripts/suite_reference.sh "$name" --out "suites/${name}_reference.csv"
-           if [ -d "results/suite_$name" ]; then
-             python3 scripts/reference_from_runs.py "results/suite_$name" --merge "suites/${name}_reference.csv" \
-               --out "suites/${name}_reference.csv"
-           fi ;;
+  # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered
+  # to a better θ known from a committed tournament or reference run on the same scenarios —
+  # its own (results/suite_NAME), one of another objective evaluated here (--on), and the
+  # kept single runs of results/reference_runs (docs/problems.md lists which decided).
+  suite_*) name="${1#suite_}" file="suites/${1#suite_}_reference.csv"
+           bash scripts/suite_reference.sh "$name" --out "$file"
+           for dir in results/suite_*; do
+             other="${dir#results/suite_}"
+             [ -d "$dir" ] && [ "$other" != robust ] || continue
+             if [ "$other" = "$name" ]; then
+               python3 scripts/reference_from_runs.py "$dir" --merge "$file" --out "$file"
+             else
+               python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$file" --out "$file"
+             fi
+           done
+           for run in results/reference_runs/*/; do
+             python3 scripts/reference_from_runs.py "$run" --on "$name" --skip-mismatched --merge "$file" --out "$file"
+           done ;;
   *) sed -n '2,21p' "$0" >&2; exit 2 ;;
 esac
