@@ -245,6 +245,8 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     if (mpi.rank() == 0) lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
   } else {
     check_output_dir(suite.out_dir, true, false);
+    if (o.report_only && !std::filesystem::is_directory(suite.out_dir))
+      throw std::invalid_argument("--report-only: no tournament in " + suite.out_dir.string() + " (no such directory)");
     if (mpi.rank() == 0) {
       std::filesystem::create_directories(suite.out_dir);
       lock = std::make_unique<DirectoryLock>(suite.out_dir, "compare");
@@ -257,6 +259,9 @@ void run_suite_compare(const CompareOptions& o, const CLI::App& cmd) {
     const std::string family = family_name(c.controllers.front());
     c.out_dir = suite.out_dir / "problems" / (c.problem.substr(0, c.problem.find('/')) + "_" + family) /
                 ("instance-" + std::to_string(c.instance));
+    if (o.report_only && !std::filesystem::exists(c.out_dir / "compare.json"))
+      throw std::invalid_argument("--report-only: no tournament of " + c.problem + " instance " +
+                                  std::to_string(c.instance) + " in " + c.out_dir.string() + " (no compare.json)");
     if (o.resume || o.report_only) check_tournament(c);  // other settings: exit 2 before any run
   }
   ReportSetup setup;

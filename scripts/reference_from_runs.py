@@ -1,48 +1,80 @@
 #!/usr/bin/env python3
-"""Reference values f_ref from the runs of a committed tournament.
+"""Reference values f_ref from the runs of a finished tournament (or single kept runs).
 
 For every (problem, instance) that the runs under RESULTS cover, the lowest best_cost of
 any run, written in the format of suites/<suite>_reference.csv (problem, instance,
 overrides, f_ref, tuner, budget, seed, date, status). The tuner column names the run's
 directory, so a test can re-simulate it. Runs of a suite tournament (compare --suite /
---problem) carry their problem id and instance; runs of a plain `compare` on the paper
-scenario carry neither, and --plain-as paper maps controller c to paper/c instance 1
-(the nominal problem; the committed-results test checks the bits).
+--problem) and of `tune --problem` carry their problem id and instance; runs of a plain
+`compare` on the paper scenario carry neither, and --plain-as paper maps controller c to
+paper/c instance 1 (the nominal problem). A row's run is re-simulated on the row's
+problem before it is written (`auvtune simulate --problem`; the binary is $AUVTUNE,
+default build/auvtune): a run made with --set or --horizon, whose best_cost belongs to
+another problem, is refused (exit 2), as is a tournament whose compare.json has overrides.
 
 With --on SUITE, every run's best θ is evaluated on SUITE/<family> at the run's instance
-instead (`auvtune simulate --problem`; the binary is $AUVTUNE, default build/auvtune): a
-suite whose objective differs from the runs' one on the same scenarios — realistic_effort
-against the realistic tournament — gets the best of the θ that tournament found.
+instead: a suite whose objective differs from the runs' on the same scenarios —
+realistic_effort against the realistic tournament — gets the best of the θ found there.
+Runs on other scenarios are refused, or left out with --skip-mismatched.
 
-With --merge FILE, a row of FILE is kept where it is below the runs' best (on a tie the
-row naming the run wins; rows of FILE for pairs the runs do not cover are kept as they are).
+With --merge FILE, a row of FILE is kept where it is not above the runs' best (on a tie,
+the row of FILE stays if it already names a run); rows of FILE for pairs the runs do not
+cover, and rows with overrides, are kept as they are.
 
     scripts/reference_from_runs.py results/suite_robust [--merge suites/robust_reference.csv] [--out FILE]
     scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv
     scripts/reference_from_runs.py results/suite_realistic --on realistic_effort --merge suites/realistic_effort_reference.csv
 
-Writes to a new runs/reference-from-runs-<UTC time>.csv unless --out is given; never
-edits FILE in place unless it is also --out.
+Paths are taken relative to the current directory; the script then works from the
+repository root (suites/, build/auvtune), and the run directories it names are relative to
+that root. Writes a new runs/reference-from-runs-<UTC time>-<pid>.csv unless --out is
+given (written whole, then renamed); never edits FILE in place unless it is also --out.
 """
 import argparse
 import csv
 import datetime
 import json
+import math
 import os
 import subprocess
 import sys
-import tomllib
 
 HEADER = ["problem", "instance", "overrides", "f_ref", "tuner", "budget", "seed", "date", "status"]
+FAMILY_ORDER = ["smc", "sta", "fsmc", "pid"]
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+class BadInput(Exception):
+    pass
 
 
 def fail(message):
-    print("reference_from_runs.py: " + message, file=sys.stderr)
-    sys.exit(2)
+    raise BadInput(message)
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: {e}")
+
+
+def field(s, name, where):
+    if name not in s:
+        fail(f"{where}: summary.json has no '{name}'")
+    return s[name]
+
+
+def family_of(problem, where):
+    if problem.count("/") != 1 or not all(problem.split("/")):
+        fail(f"{where}: problem id '{problem}' is not <suite>/<family>")
+    return problem.split("/")
 
 
 def base_of(suite):
-    """The suite whose instances are `suite`'s scenarios (its `base`, else itself)."""
+    """The suite whose instances are `suite`'s scenarios (its `base`, else itself); None for a set."""
+    import tomllib  # Python >= 3.11 (Debian 12); only --on needs it
     path = os.path.join("suites", suite + ".toml")
     if not os.path.exists(path):
         fail(f"unknown suite '{suite}' (no {path})")
@@ -53,25 +85,70 @@ def base_of(suite):
     return t.get("base", suite)
 
 
-def same_scenarios(run_suite, on_suite, where, skip):
-    """--on is meaningful only where instance k of both suites is the same scenario."""
-    a, b = base_of(run_suite), base_of(on_suite)
-    if a is None or b is None or a != b:
-        if skip:
-            return False
-        fail(f"{where}: a run of suite '{run_suite}', whose instances are not those of '{on_suite}'")
-    return True
-
-
 def evaluate(key, summary):
-    """The objective of `summary`'s best theta on problem key = (id, instance)."""
+    """The objective of `summary`'s best θ on problem key = (id, instance): the problem's own
+    objective (the effort-priced value on realistic_effort, the ITAE sum on realistic)."""
     binary = os.environ.get("AUVTUNE", "build/auvtune")
     r = subprocess.run([binary, "simulate", "--problem", key[0], "--instance", str(key[1]), "--params", summary, "--json"],
                        capture_output=True, text=True)
     if r.returncode != 0:
-        fail(f"{binary} simulate --problem {key[0]} --params {summary}: {r.stderr.strip()}")
+        fail(f"{binary} simulate --problem {key[0]} --instance {key[1]} --params {summary}: {r.stderr.strip()}")
     j = json.loads(r.stdout)
-    return float(j["problem_objective"]["value"] if "problem_objective" in j else j["objective"])  # the ITAE sum alone
+    return float(j["problem_objective"]["value"] if "problem_objective" in j else j["objective"])
+
+
+def tournament_overrides(root, top):
+    """The overrides of the tournament a run directory belongs to (compare.json above it)."""
+    d = root
+    while True:
+        c = os.path.join(d, "compare.json")
+        if os.path.exists(c):
+            j = read_json(c)
+            return j.get("overrides", []), j.get("scenario_file", "")
+        if os.path.abspath(d) == os.path.abspath(top) or os.path.dirname(d) == d:
+            return [], ""
+        d = os.path.dirname(d)
+
+
+def collect(a):
+    best = {}  # (problem, instance) -> (cost, summary, directory, evaluated)
+    tuners, seeds = {}, {}
+    for root, dirs, files in os.walk(a.results):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))  # no staged/replaced leftovers; fixed order
+        if "summary.json" not in files:
+            continue
+        where = os.path.relpath(root)
+        s = read_json(os.path.join(root, "summary.json"))
+        overrides, scenario_file = tournament_overrides(root, a.results)
+        if overrides or scenario_file:
+            fail(f"{where}: its tournament was made with overrides {overrides} {scenario_file}: not the problem as defined")
+        if "problem" in s:
+            key = (s["problem"], int(field(s, "instance", where)))
+            family_of(key[0], where)
+        elif a.plain_as == "paper":
+            if s.get("scenario") != "paper":
+                fail(f"{where}: scenario '{s.get('scenario')}', not the nominal paper scenario")
+            key = ("paper/" + field(s, "controller", where), 1)
+        else:
+            fail(f"{where}: a run without a problem id (a plain compare run): give --plain-as paper")
+        cost = field(s, "best_cost", where)
+        if not isinstance(cost, (int, float)) or not math.isfinite(cost) or cost <= 0:
+            fail(f"{where}: best_cost {cost!r} is not a positive finite number")
+        evaluated = False
+        if a.on:
+            run_suite = key[0].split("/")[0]
+            if base_of(run_suite) is None or base_of(run_suite) != base_of(a.on):
+                if a.skip_mismatched:
+                    continue
+                fail(f"{where}: a run of suite '{run_suite}', whose instances are not those of '{a.on}'")
+            key = (a.on + "/" + key[0].split("/")[1], key[1])
+            cost = evaluate(key, os.path.join(root, "summary.json"))
+            evaluated = True
+        tuners.setdefault(key, set()).add(field(s, "tuner", where))
+        seeds.setdefault(key, set()).add(int(field(s, "seed", where)))
+        if key not in best or cost < best[key][0]:
+            best[key] = (float(cost), s, where, evaluated)
+    return best, tuners, seeds
 
 
 def main():
@@ -81,76 +158,89 @@ def main():
     ap.add_argument("--on", help="evaluate every run's best theta on this suite's problem of the same family and instance")
     ap.add_argument("--skip-mismatched", action="store_true",
                     help="with --on: leave out runs on other scenarios instead of refusing them")
-    ap.add_argument("--merge", help="an existing reference file whose lower rows are kept")
+    ap.add_argument("--merge", help="an existing reference file whose rows are kept where not above")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
     ap.add_argument("--out")
     a = ap.parse_args()
+    if a.skip_mismatched and not a.on:
+        fail("--skip-mismatched needs --on")
+    if a.plain_as and a.on:
+        fail("--plain-as and --on exclude each other")
+    a.results = os.path.abspath(a.results)
+    a.merge = os.path.abspath(a.merge) if a.merge else None
+    a.out = os.path.abspath(a.out) if a.out else None
+    os.chdir(ROOT)
     if not os.path.isdir(a.results):
         fail(f"'{a.results}' is not a directory")
+    if a.merge and not os.path.isfile(a.merge):
+        fail(f"--merge '{a.merge}': no such file")
+    if a.out and not os.path.isdir(os.path.dirname(a.out)):
+        fail(f"--out '{a.out}': its directory does not exist")
 
-    best = {}     # (problem, instance) -> (cost, summary, directory)
-    tuners, seeds = {}, {}
-    for root, _, files in os.walk(a.results):
-        if "summary.json" not in files:
-            continue
-        with open(os.path.join(root, "summary.json")) as f:
-            s = json.load(f)
-        if "problem" in s:
-            key = (s["problem"], int(s["instance"]))
-        elif a.plain_as == "paper":
-            if s.get("scenario") != "paper" or s.get("horizon_s") != 40.0 or s.get("step_s") != 0.001:
-                fail(f"{root}: not the nominal paper scenario (scenario {s.get('scenario')}, horizon {s.get('horizon_s')})")
-            key = ("paper/" + s["controller"], 1)
-        else:
-            fail(f"{root}: a run without a problem id (a plain compare run): give --plain-as paper")
-        cost = float(s["best_cost"])
-        if a.on:
-            if not same_scenarios(key[0].split("/")[0], a.on, root, a.skip_mismatched):
-                continue
-            key = (a.on + "/" + key[0].split("/")[1], key[1])
-            cost = evaluate(key, os.path.join(root, "summary.json"))
-        tuners.setdefault(key, set()).add(s["tuner"])
-        seeds.setdefault(key, set()).add(int(s["seed"]))
-        if key not in best or cost < best[key][0]:
-            best[key] = (cost, s, os.path.relpath(root))
-    if not best and not (a.skip_mismatched and a.merge):
-        fail(f"no runs (summary.json) under '{a.results}'")
+    best, tuners, seeds = collect(a)
+    if not best and not a.merge:
+        fail(f"no usable runs (summary.json) under '{a.results}'" + (" (all on other scenarios)" if a.on else ""))
 
     today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
     rows = {}
-    for key, (cost, s, where) in best.items():
-        budgets = s["budget"]
+    for key, (cost, s, where, evaluated) in best.items():
+        if not evaluated:  # a run made on another definition of the problem is refused here
+            again = evaluate(key, os.path.join(where, "summary.json"))
+            if again != cost:
+                fail(f"{where}: best_cost {cost!r} but its θ gives {again!r} on {key[0]} instance {key[1]} "
+                     "(a run made with --set/--horizon?)")
         seeds_text = f"seed {min(seeds[key])}" if len(seeds[key]) == 1 else f"seeds {min(seeds[key])}-{max(seeds[key])}"
-        what = f"{len(tuners[key])} tuner(s) with {seeds_text} at budget {budgets}"
+        what = f"{len(tuners[key])} tuner(s) with {seeds_text} at budget {s['budget']}"
         text = f"{s['tuner']} (best run of {where}: {what})"
-        if a.on and s.get("problem") != key[0]:
+        if evaluated and s.get("problem") != key[0]:
             text = f"{s['tuner']} on {s['problem']} (its best theta evaluated here - the lowest of {where}: {what})"
         if "," in text or ";" in text:
             fail(f"{where}: a comma or semicolon in '{text}'")
-        rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(budgets), str(s["seed"]), today, a.status]
+        rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, a.status]
+    kept = []  # rows with overrides: passed through
     if a.merge:
         with open(a.merge, newline="") as f:
-            for r in csv.DictReader(f):
-                if r["overrides"]:
-                    fail(f"{a.merge}: row {r['problem']} {r['instance']} has overrides; merge handles the problems as defined")
-                key = (r["problem"], int(r["instance"]))
-                if key not in rows or float(r["f_ref"]) < float(rows[key][3]):
-                    rows[key] = [r[h] for h in HEADER]
+            lines = [line for line in f if not line.startswith("#")]
+        for n, r in enumerate(csv.DictReader(lines), start=2):
+            if set(HEADER) - set(r) or any(r[h] is None for h in HEADER):
+                fail(f"{a.merge}: row {n} lacks a column of {','.join(HEADER)}")
+            if any(";" in r[h] for h in HEADER if h != "overrides") or any("," in r[h] for h in HEADER):
+                fail(f"{a.merge}: row {n} has a comma or semicolon inside a cell")
+            if r["overrides"]:
+                kept.append([r[h] for h in HEADER])
+                continue
+            try:
+                key, value = (r["problem"], int(r["instance"])), float(r["f_ref"])
+            except ValueError as e:
+                fail(f"{a.merge}: row {n}: {e}")
+            names_run = "results/" in r["tuner"]
+            if key not in rows or value < float(rows[key][3]) or (value == float(rows[key][3]) and names_run):
+                rows[key] = [r[h] for h in HEADER]
+
+    def order(k):
+        suite, fam = k[0].split("/")
+        return (suite, FAMILY_ORDER.index(fam) if fam in FAMILY_ORDER else len(FAMILY_ORDER), fam, k[1])
 
     out = a.out
     if not out:
         os.makedirs("runs", exist_ok=True)
-        out = "runs/reference-from-runs-" + datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ") + ".csv"
-    tmp = out + ".tmp"
+        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+        out = os.path.join(ROOT, "runs", f"reference-from-runs-{stamp}-{os.getpid()}.csv")
+    tmp = out + f".tmp.{os.getpid()}"
     with open(tmp, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(HEADER)
-        for key in sorted(rows, key=lambda k: (k[0].split("/")[0], ["smc", "sta", "fsmc", "pid"].index(k[0].split("/")[1])
-                                               if k[0].split("/")[1] in ("smc", "sta", "fsmc", "pid") else 9, k[1])):
+        for key in sorted(rows, key=order):
             w.writerow(rows[key])
+        for row in kept:
+            w.writerow(row)
     os.replace(tmp, out)
-    print("wrote " + out)
+    print("wrote " + os.path.relpath(out))
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except BadInput as e:
+        print("reference_from_runs.py: " + str(e), file=sys.stderr)
+        sys.exit(2)

@@ -11,10 +11,13 @@
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
 #   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv, then
 #                                               # lowered where a committed run's θ is better on it
-#   scripts/refresh_reference.sh suite_paper    # the best runs of results/compare (the nominal problem) → suites/paper_reference.csv
-#   scripts/refresh_reference.sh suite_robust   # the best runs of results/suite_robust → suites/robust_reference.csv
+#   scripts/refresh_reference.sh suite_paper    # lowered to the best runs of results/compare (the nominal problem)
+#   scripts/refresh_reference.sh suite_robust   # lowered to the best runs of results/suite_robust
+#   scripts/refresh_reference.sh reference_runs # the single kept runs → results/reference_runs (docs/problems.md)
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
+#   scripts/refresh_reference.sh report_realistic      # its reports rebuilt from the runs (--report-only), e.g. after a new f_ref
+#   scripts/refresh_reference.sh report_robust
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
 # files were made with; review the result with `git diff --stat results/` before
@@ -33,27 +36,43 @@ case "${1:-}" in
             --out results/suite_realistic --force ;;
   tournament_robust) build/auvtune compare --suite robust --instance 1 --seeds 5 --budget 2000 \
             --out results/suite_robust --force ;;
-  # The paper suite's instance 1 is the nominal problem of the committed tournament, and a
-  # robust evaluation costs 4 rollouts: their f_ref are the best runs of those tournaments.
-  suite_paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv ;;
-  suite_robust) python3 scripts/reference_from_runs.py results/suite_robust --out suites/robust_reference.csv ;;
+  report_realistic|report_robust)
+    build/auvtune compare --suite "${1#report_}" --instance 1 --seeds 5 --budget 2000 \
+            --out "results/suite_${1#report_}" --report-only ;;
+  reference_runs)
+    build/auvtune tune --problem realistic_effort/sta --instance 1 --tuner nlopt:GN_CRS2_LM --budget 5000 --seed 1 \
+            --threads 2 --quiet --out results/reference_runs/realistic_effort_sta_crs2_seed1 --force
+    rm -f results/reference_runs/*/trace.csv ;;  # the summary (best θ) is what a reference needs
+  # Reference files are built in a temporary copy and moved over the committed one only when
+  # every step has succeeded. The paper suite's instance 1 is the nominal problem of the
+  # committed tournament, and a robust evaluation costs 4 rollouts: their f_ref are the best
+  # runs of those tournaments, never raised above a lower committed row.
+  suite_paper|suite_robust)
+    name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
+    merge=(); [ -f "$file" ] && merge=(--merge "$file")
+    if [ "$name" = paper ]; then
+      python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp"
+    else
+      python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --out "$tmp"
+    fi
+    mv "$tmp" "$file" ;;
   # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered
   # to a better θ known from a committed tournament or reference run on the same scenarios —
   # its own (results/suite_NAME), one of another objective evaluated here (--on), and the
   # kept single runs of results/reference_runs (docs/problems.md lists which decided).
-  suite_*) name="${1#suite_}" file="suites/${1#suite_}_reference.csv"
-           bash scripts/suite_reference.sh "$name" --out "$file"
-           for dir in results/suite_*; do
-             other="${dir#results/suite_}"
-             [ -d "$dir" ] && [ "$other" != robust ] || continue
-             if [ "$other" = "$name" ]; then
-               python3 scripts/reference_from_runs.py "$dir" --merge "$file" --out "$file"
-             else
-               python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$file" --out "$file"
-             fi
-           done
-           for run in results/reference_runs/*/; do
-             python3 scripts/reference_from_runs.py "$run" --on "$name" --skip-mismatched --merge "$file" --out "$file"
-           done ;;
-  *) sed -n '2,21p' "$0" >&2; exit 2 ;;
+  suite_*)
+    name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
+    bash scripts/suite_reference.sh "$name" --out "$tmp"
+    for dir in results/suite_*/ results/reference_runs/*/; do
+      [ -d "$dir" ] || continue
+      dir="${dir%/}" other="${dir#results/suite_}"
+      [ "$other" != robust ] || continue  # a set problem: its instances are means, not scenarios
+      if [ "$other" = "$name" ]; then
+        python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
+      else
+        python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"
+      fi
+    done
+    mv "$tmp" "$file" ;;
+  *) echo "refresh_reference.sh: unknown mode '${1:-}'" >&2; sed -n '2,25p' "$0" >&2; exit 2 ;;
 esac

@@ -125,14 +125,15 @@ TEST(CommittedResults, SuiteTournamentRunsResimulateAndStayInTheEnvelope) {
       const std::vector<Scenario> scenarios =
           p.objective.scenario_set.empty() ? std::vector<Scenario>{p.scenario} : p.objective.scenario_set;
       for (const Scenario& scenario : scenarios) {
-        const Vec3<double> limit = scenario.disturbance.tau_max;
-        ASSERT_GT(limit.minCoeff(), 0.0) << e.path() << ": a suite tournament without a thrust envelope";
+        const Vec3<double> limit = scenario.disturbance.tau_max;  // 0: unlimited (the paper suite)
         Trace trace;
         simulate(p.family, scenario, theta, &trace, 1);
         double peak = 0.0;
         for (const TraceRow& row : trace)
           for (int c = 0; c < 3; ++c) {
-            EXPECT_LE(std::abs(row.tau[c]), limit[c]) << e.path() << " t = " << row.t_s;
+            if (limit[c] > 0.0) {
+              EXPECT_LE(std::abs(row.tau[c]), limit[c]) << e.path() << " t = " << row.t_s;
+            }
             peak = std::max(peak, std::abs(row.tau[c]));
           }
         EXPECT_GT(peak, 0.0) << e.path();
@@ -161,7 +162,8 @@ TEST(CommittedResults, ReferenceValuesAreTheBestKnownAndTheNamedRunsResimulate) 
       if (!rows.cell(r, "overrides").empty()) continue;
       const std::string id = rows.cell(r, "problem");
       const int instance = static_cast<int>(rows.number(r, "instance"));
-      f_ref[{id, instance}] = rows.number(r, "f_ref");
+      EXPECT_TRUE(f_ref.emplace(std::make_pair(id, instance), rows.number(r, "f_ref")).second)
+          << e.path() << ": two rows for " << id << " instance " << instance;
       const std::string how = rows.cell(r, "tuner");
       const std::size_t at = how.find("results/");
       if (at == std::string::npos) continue;
@@ -177,7 +179,10 @@ TEST(CommittedResults, ReferenceValuesAreTheBestKnownAndTheNamedRunsResimulate) 
   EXPECT_GE(named, 4);
   int compared = 0;
   for (const auto& e : fs::recursive_directory_iterator(kResults)) {
-    if (e.path().filename() != "summary.json" || e.path().string().find("/runs/") == std::string::npos) continue;
+    const std::string path = e.path().string();
+    if (e.path().filename() != "summary.json" ||
+        (path.find("/runs/") == std::string::npos && path.find("/reference_runs/") == std::string::npos))
+      continue;
     const nlohmann::json j = nlohmann::json::parse(read_file(e.path()));
     if (!j.contains("best_cost") || !j.contains("controller")) continue;
     std::pair<std::string, int> key;

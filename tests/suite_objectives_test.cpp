@@ -215,27 +215,42 @@ TEST(SuiteCompare, ReportOnlyRebuildsTheTablesFromDiskAndRunsNothing) {
         << "realistic/pid,1,simulation.horizon=0.5," << f_ref << ",test,1,1,2000-01-01,provisional\n";
   };
   write_ref("0.05");
-  const std::string base = "compare --problem realistic/pid --seeds 1 --budget 6 --horizon 0.5 --tuners random_search "
-                           "--threads 1 --quiet --no-plots --reference " + ref.string() + " --out " + dir.string();
+  const std::string options = "compare --problem realistic/pid --seeds 2 --budget 6 --horizon 0.5 --tuners random_search "
+                              "--threads 1 --quiet --no-plots --reference " + ref.string() + " --out ";
+  const std::string base = options + dir.string();
   CliRun r = run(base);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::filesystem::path instance = dir / "problems" / "realistic_pid" / "instance-1";
+  const std::filesystem::path runs = instance / "runs" / "pid" / "random_search";
   const std::filesystem::path targets = instance / "tables" / "targets_pid.csv";
   const std::string sessions = read(instance / "wall" / "sessions.csv");
-  const std::string summary = read(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json");
+  const std::string tournament = read(instance / "compare.json");
+  const std::string summary = read(runs / "seed-1" / "summary.json");
   EXPECT_NE(read(targets).find(",0.055"), std::string::npos) << read(targets);
+  // A missing run and a leftover of a killed one: --report-only neither makes nor removes them.
+  std::filesystem::remove_all(runs / "seed-2");
+  std::filesystem::create_directories(runs / ".seed-2.tmp.999");
   write_ref("0.07");
   r = run(base + " --report-only");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(read(targets).find(",0.077"), std::string::npos) << read(targets);
   EXPECT_EQ(read(instance / "wall" / "sessions.csv"), sessions);
-  EXPECT_EQ(read(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json"), summary);
+  EXPECT_EQ(read(instance / "compare.json"), tournament);
+  EXPECT_EQ(read(runs / "seed-1" / "summary.json"), summary);
+  EXPECT_FALSE(std::filesystem::exists(runs / "seed-2"));
+  EXPECT_TRUE(std::filesystem::exists(runs / ".seed-2.tmp.999"));
   for (const std::string other : {"--force", "--resume"}) {
     r = run(base + " --report-only " + other);
     EXPECT_EQ(r.exit_code, 2) << other << ": " << r.output;
     EXPECT_NE(r.output.find("--report-only does not go with " + other), std::string::npos) << r.output;
   }
-  EXPECT_TRUE(std::filesystem::exists(instance / "runs" / "pid" / "random_search" / "seed-1" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(runs / "seed-1" / "summary.json"));
+  // Nothing to rebuild: exit 2, and no directory is made.
+  const std::filesystem::path none = scratch("report_only_none");
+  r = run(options + none.string() + " --report-only");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no tournament"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(none));
   std::filesystem::remove_all(dir);
   std::filesystem::remove(ref);
 }
