@@ -4,6 +4,8 @@
 # wall time of both, the share of evaluations that stopped early, and a check that the two
 # runs found the same best point (the flag must not change a result).
 # Usage: bash bench/early_abandoning.sh [BUDGET] [TUNER] [CONTROLLERS...]
+#   SUITE=robust bash bench/early_abandoning.sh 1000: the problems robust/<controller>
+#   (instance 1) instead of the 40 s paper scenario.
 set -euo pipefail
 budget=${1:-5000}
 tuner=${2:-pso}
@@ -14,10 +16,12 @@ bin=${AUVTUNE_BIN:-build/auvtune}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run() {  # controller label [flags]: writes $tmp/<label>.json and $tmp/<label>.time
-  /usr/bin/time -f "%e %U %S" -o "$tmp/$2.time" "$bin" tune --controller "$1" --tuner "$tuner" --budget "$budget" \
+  local what=(--controller "$1")
+  [ -z "${SUITE:-}" ] || what=(--problem "$SUITE/$1")
+  /usr/bin/time -f "%e %U %S" -o "$tmp/$2.time" "$bin" tune "${what[@]}" --tuner "$tuner" --budget "$budget" \
     --seed 1 --threads 2 --quiet --json "${@:3}" > "$tmp/$2.json"
 }
-echo "$tuner, budget $budget, seed 1, 2 threads ($(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
+echo "$tuner on ${SUITE:-the paper scenario}, budget $budget, seed 1, 2 threads ($(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
 printf "%-5s %22s %22s %8s %10s\n" controller "full: wall / CPU s" "abandoning: wall / CPU" "CPU x" "abandoned"
 for c in "${controllers[@]}"; do
   run "$c" "$c-full"

@@ -1,5 +1,6 @@
 #include "objectives/auv_objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -80,17 +81,86 @@ void AuvObjective::evaluate_batch_parts(const std::vector<Eigen::VectorXd>& popu
 void AuvObjective::evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
                                           const std::vector<double>& abandon_above, std::vector<double>* values,
                                           std::vector<char>* abandoned, int threads) const {
-  if (scenarios_.size() != 1) return Objective::evaluate_batch_bounded(population, abandon_above, values, abandoned, threads);
-  const std::vector<Indices<double>> indices =
-      simulate_batch(family_, scenarios_[0], population, threads, IndexScope::kSamples, &abandon_above);
-  values->resize(population.size());
-  abandoned->assign(population.size(), 0);
-  for (size_t i = 0; i < indices.size(); ++i) {
-    const Indices<double>& r = indices[i];
-    (*abandoned)[i] = r.abandoned ? 1 : 0;
-    // An abandoned member's partial ITAE sum: below f of either kind, above the threshold.
-    (*values)[i] = r.abandoned || !uses_effort_ ? r.objective : scenario_value(objective_, r);
+  std::vector<std::vector<double>> parts;
+  evaluate_batch_parts_bounded(population, abandon_above, values, &parts, abandoned, threads);
+}
+
+void AuvObjective::evaluate_batch_parts_bounded(const std::vector<Eigen::VectorXd>& population,
+                                                const std::vector<double>& abandon_above, std::vector<double>* values,
+                                                std::vector<std::vector<double>>* parts, std::vector<char>* abandoned,
+                                                int threads) const {
+  if (abandon_above.size() != population.size())
+    throw std::invalid_argument("AuvObjective::evaluate_batch_bounded: " + std::to_string(abandon_above.size()) +
+                                " thresholds for " + std::to_string(population.size()) + " points");
+  const size_t n = population.size();
+  const int k = static_cast<int>(scenarios_.size());
+  const double kd = static_cast<double>(k);
+  values->assign(n, 0.0);
+  parts->assign(n, {});
+  abandoned->assign(n, 0);
+  std::vector<double> exact_sum(n, 0.0);  // the sum of a member's exact parts, in mean_of's order
+  const auto part_value = [&](const Indices<double>& r) { return uses_effort_ ? scenario_value(objective_, r) : r.objective; };
+  const auto bound_of = [&](double sum) { return k == 1 ? sum : sum / kd; };
+  std::vector<size_t> running(n);
+  for (size_t i = 0; i < n; ++i) running[i] = i;
+  for (int j = 0; j < k && !running.empty(); ++j) {
+    std::vector<Eigen::VectorXd> points;
+    std::vector<double> thresholds;
+    for (size_t i : running) {
+      points.push_back(population[i]);
+      thresholds.push_back(k == 1 ? abandon_above[i] : abandon_above[i] * kd - exact_sum[i]);
+    }
+    const std::vector<Indices<double>> r =
+        simulate_batch(family_, scenarios_[static_cast<size_t>(j)], points, threads, IndexScope::kSamples, &thresholds);
+    std::vector<size_t> next, again;  // again: a stop whose bound rounding left not above t
+    for (size_t m = 0; m < running.size(); ++m) {
+      const size_t i = running[m];
+      if (!r[m].abandoned) {
+        const double f = part_value(r[m]);
+        (*parts)[i].push_back(f);
+        exact_sum[i] = j == 0 ? f : exact_sum[i] + f;
+        next.push_back(i);
+        continue;
+      }
+      const double bound = bound_of(j == 0 ? r[m].objective : exact_sum[i] + r[m].objective);
+      if (bound > abandon_above[i]) {
+        (*parts)[i].push_back(r[m].objective);
+        (*values)[i] = bound;
+        (*abandoned)[i] = 1;
+      } else {
+        again.push_back(i);
+      }
+    }
+    if (!again.empty()) {
+      std::vector<Eigen::VectorXd> full;
+      for (size_t i : again) full.push_back(population[i]);
+      const std::vector<Indices<double>> e =
+          simulate_batch(family_, scenarios_[static_cast<size_t>(j)], full, threads, IndexScope::kSamples);
+      for (size_t m = 0; m < again.size(); ++m) {
+        const size_t i = again[m];
+        const double f = part_value(e[m]);
+        (*parts)[i].push_back(f);
+        exact_sum[i] = j == 0 ? f : exact_sum[i] + f;
+        next.push_back(i);
+      }
+      std::sort(next.begin(), next.end());
+    }
+    running.clear();
+    for (size_t i : next) {
+      // Exact parts alone past K·t (a value the checks every few samples did not see
+      // pass, or a blown-up rollout's penalty): the remaining scenarios cannot lower it.
+      const double bound = bound_of(exact_sum[i]);
+      if (j + 1 < k && bound > abandon_above[i]) {
+        (*values)[i] = bound;
+        (*abandoned)[i] = 1;
+      } else {
+        running.push_back(i);
+      }
+    }
   }
+  for (size_t i = 0; i < n; ++i)
+    if (!(*abandoned)[i]) (*values)[i] = mean_of((*parts)[i]);
+  if (objective_.scenario_set.empty()) parts->assign(n, {});  // no parts without a set
 }
 
 std::vector<std::string> AuvObjective::part_names() const { return auvtune::part_names(objective_); }

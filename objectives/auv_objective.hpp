@@ -44,9 +44,14 @@ class AuvObjective : public tuners::Objective {
   void evaluate_batch(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                       int threads) const override;
 
-  // Abandons only without a scenario set (K = 1): the partial ITAE sum of the rollout is a
-  // lower bound of f for both kinds (the effort term is ≥ 0), and is what an abandoned member
-  // gets. With a set, every value is exact.
+  // The partial ITAE sum of a rollout is a lower bound of its f_s for both kinds (the effort
+  // term is ≥ 0). Without a set (K = 1) it is what an abandoned member gets. With a set the K
+  // scenarios run one after the other: scenario j's rollouts get the threshold K·t − (sum of
+  // the member's exact f_s so far), and a member that stops, or whose exact parts alone are
+  // already past K·t, is abandoned with the bound (exact parts + partial sum) / K — every
+  // remaining f_s is ≥ 0, and rounded sums of non-negative terms are monotone — and runs no
+  // further scenario. A bound that rounding leaves not above t is not used: that scenario
+  // runs again in full.
   void evaluate_batch_bounded(const std::vector<Eigen::VectorXd>& population,
                               const std::vector<double>& abandon_above, std::vector<double>* values,
                               std::vector<char>* abandoned, int threads) const override;
@@ -63,6 +68,10 @@ class AuvObjective : public tuners::Objective {
   double evaluate_parts(const Eigen::VectorXd& theta, std::vector<double>* parts) const override;
   void evaluate_batch_parts(const std::vector<Eigen::VectorXd>& population, std::vector<double>* values,
                             std::vector<std::vector<double>>* parts, int threads) const override;
+  void evaluate_batch_parts_bounded(const std::vector<Eigen::VectorXd>& population,
+                                    const std::vector<double>& abandon_above, std::vector<double>* values,
+                                    std::vector<std::vector<double>>* parts, std::vector<char>* abandoned,
+                                    int threads) const override;
 
  private:
   // The mean of `parts` (exactly parts[0] for K = 1).

@@ -1,8 +1,8 @@
 // Early abandoning: a rollout given a threshold stops only once its partial ITAE sum is past
 // it, and then reports a lower bound of its value (never above the full value, always above
 // the threshold); rollouts that do not stop are bit-identical to the full ones; PSO and
-// random search make the same run, point for point, with and without it; objectives that
-// cannot bound a value (a scenario set) evaluate exactly.
+// random search make the same run, point for point, with and without it, on one scenario
+// and on a scenario set (bounded scenario by scenario); other tuners evaluate exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -132,8 +132,10 @@ void ExpectSameRun(const std::string& tuner, const tuners::Objective& objective,
       ++marked;
       EXPECT_LE(b.value, a.value) << "evaluation " << i + 1;
       EXPECT_GT(b.value, b.best_so_far) << "evaluation " << i + 1;
+      EXPECT_LE(b.parts.size(), a.parts.size()) << "evaluation " << i + 1;
     } else {
       EXPECT_EQ(a.value, b.value) << "evaluation " << i + 1;
+      EXPECT_EQ(a.parts, b.parts) << "evaluation " << i + 1;
     }
   }
   EXPECT_EQ(marked, bounded.abandoned_evaluations);
@@ -182,22 +184,77 @@ TEST(EarlyAbandoning, ThroughABrokerTheRunsAreThoseMadeAlone) {
   EXPECT_EQ(alone[1].abandoned_evaluations, 0);
 }
 
-TEST(EarlyAbandoning, OtherTunersAndScenarioSetsEvaluateExactly) {
+TEST(EarlyAbandoning, OtherTunersEvaluateExactly) {
   const AuvObjective objective(parse_family("sta"), short_scenario(2.0));
   tuners::TunerRunOptions run;
   run.budget = 60;
   run.early_abandoning = true;
   EXPECT_EQ(tuners::run_tuner("nlopt:LN_NELDERMEAD", objective, run, {}).abandoned_evaluations, 0);
+}
 
+// A scenario set (robust: the mean over K = 4 scenarios) is bounded scenario by scenario: a
+// member stopped in scenario j gets (exact parts + partial sum) / K, above its threshold and
+// not above its mean, and its parts are the exact ones before j plus at most one partial
+// value; a member never stopped gets the exact mean and parts.
+TEST(EarlyAbandoning, ScenarioSetsStopBetweenAndWithinScenarios) {
   const Problem robust = make_problem("robust/smc", 1, {"horizon=2"});
   const AuvObjective set(robust.family, robust.scenario, {}, robust.objective);
-  const std::vector<Eigen::VectorXd> points = random_points(robust.family, robust.scenario, 8, 11);
-  std::vector<double> exact, values;
+  const std::vector<Eigen::VectorXd> points = random_points(robust.family, robust.scenario, 13, 11);
+  std::vector<double> exact;
+  std::vector<std::vector<double>> exact_parts;
+  set.evaluate_batch_parts(points, &exact, &exact_parts, 2);
+  // Per member: below the mean (should stop), the mean itself (must not), +inf (never).
+  std::vector<double> thresholds;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double choices[3] = {0.3 * exact[i], exact[i], kInf};
+    thresholds.push_back(choices[i % 3]);
+  }
+  for (int threads : {1, 2}) {
+    std::vector<double> values;
+    std::vector<std::vector<double>> parts;
+    std::vector<char> abandoned;
+    set.evaluate_batch_parts_bounded(points, thresholds, &values, &parts, &abandoned, threads);
+    int stopped = 0, stopped_early = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      SCOPED_TRACE("member " + std::to_string(i));
+      if (i % 3 != 0) {
+        EXPECT_FALSE(abandoned[i]);
+      }
+      if (!abandoned[i]) {
+        EXPECT_EQ(values[i], exact[i]);
+        EXPECT_EQ(parts[i], exact_parts[i]);
+        continue;
+      }
+      ++stopped;
+      EXPECT_GT(values[i], thresholds[i]);
+      EXPECT_LE(values[i], exact[i]);
+      ASSERT_LE(parts[i].size(), exact_parts[i].size());
+      ASSERT_GE(parts[i].size(), 1u);
+      stopped_early += parts[i].size() < exact_parts[i].size() ? 1 : 0;
+      for (size_t j = 0; j + 1 < parts[i].size(); ++j) EXPECT_EQ(parts[i][j], exact_parts[i][j]);
+      EXPECT_LE(parts[i].back(), exact_parts[i][parts[i].size() - 1]);
+    }
+    EXPECT_GT(stopped, 0);
+    EXPECT_GT(stopped_early, 0) << "no member skipped a scenario: the test no longer exercises the set path";
+    // Without parts, the same values.
+    std::vector<double> plain;
+    std::vector<char> plain_abandoned;
+    set.evaluate_batch_bounded(points, thresholds, &plain, &plain_abandoned, threads);
+    EXPECT_EQ(plain, values);
+    EXPECT_EQ(plain_abandoned, abandoned);
+  }
+  std::vector<double> values;
   std::vector<char> abandoned;
-  set.evaluate_batch(points, &exact, 2);
-  set.evaluate_batch_bounded(points, std::vector<double>(8, 0.0), &values, &abandoned, 2);
-  EXPECT_EQ(values, exact);
-  EXPECT_EQ(abandoned, std::vector<char>(8, 0));
+  EXPECT_THROW(set.evaluate_batch_bounded(points, {1.0}, &values, &abandoned, 1), std::invalid_argument);
+}
+
+// PSO and random search on the set problem: the same run with and without, as on one
+// scenario; the trace keeps the parts of every exact evaluation.
+TEST(EarlyAbandoning, PsoAndRandomSearchMakeTheSameRunOnAScenarioSet) {
+  const Problem robust = make_problem("robust/pid", 1, {"horizon=2"});
+  const AuvObjective set(robust.family, robust.scenario, {}, robust.objective);
+  ExpectSameRun("pso", set, 300);
+  ExpectSameRun("random_search", set, 200);
 }
 
 TEST(EarlyAbandoning, TuneMarksTheBoundsInItsTraceAndSummary) {

@@ -126,7 +126,10 @@ int EvaluationBudget::evaluate_batch(const std::vector<Eigen::VectorXd>& populat
   for (int i = 0; i < k; ++i) projected.push_back(project(population[static_cast<size_t>(i)]));
   std::vector<std::vector<double>> parts;
   std::vector<char> abandoned;
-  if (parts_) {
+  if (parts_ && abandon_above != nullptr) {
+    const std::vector<double> thresholds(abandon_above->begin(), abandon_above->begin() + k);
+    objective_.evaluate_batch_parts_bounded(projected, thresholds, values, &parts, &abandoned, threads_);
+  } else if (parts_) {
     objective_.evaluate_batch_parts(projected, values, &parts, threads_);
   } else if (abandon_above != nullptr) {
     const std::vector<double> thresholds(abandon_above->begin(), abandon_above->begin() + k);

@@ -89,6 +89,17 @@ class Objective {
     evaluate_batch(population, values, threads);
     parts->assign(population.size(), {});
   }
+  // Both at once (an objective with parts under early abandoning): evaluate_batch_bounded's
+  // contract for the values; a member not abandoned gets evaluate_batch_parts' parts, an
+  // abandoned one the parts computed before it stopped (exact ones, then perhaps one partial
+  // value: fewer or lower than its full parts). The default abandons nothing.
+  virtual void evaluate_batch_parts_bounded(const std::vector<Eigen::VectorXd>& population,
+                                            const std::vector<double>& abandon_above, std::vector<double>* values,
+                                            std::vector<std::vector<double>>* parts, std::vector<char>* abandoned,
+                                            int threads) const {
+    evaluate_batch_parts(population, values, parts, threads);
+    abandoned->assign(population.size(), 0);
+  }
 
   // Validated cost of a point (docs/indices.md); default: the single value, zero spread.
   virtual ValidatedCost validate(const Eigen::VectorXd& theta) const {

@@ -25,7 +25,8 @@ struct TraceRow {
   // gradient evaluations, which return the value only).
   std::vector<double> parts;
   // Early abandoning: `value` is a lower bound of the value (above the tuner's threshold),
-  // not the value itself.
+  // not the value itself; `parts` are then those computed before it stopped (exact ones,
+  // then perhaps one partial sum), so there may be fewer than the part names.
   bool lower_bound = false;
 };
 
