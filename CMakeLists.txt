@@ -261,6 +261,9 @@ if(AUVTUNE_BUILD_TESTS)
   # The A/B benchmark comparison (scripts/bench_ab.sh) on synthetic samples.
   add_test(NAME bench_ab_compare COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bench_ab_compare_test.py
                                          ${PROJECT_SOURCE_DIR})
+  # scripts/reference_from_runs.py: the paper suite's committed f_ref rows re-derived, bad runs refused.
+  add_test(NAME reference_from_runs COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/reference_from_runs_test.py
+                                           $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
   # Seeded random corruptions of the scenario file, --set and a params file: exit 0 or 2, never a crash.
   add_test(NAME mutation COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/mutation_test.py
                                  $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR} 240)

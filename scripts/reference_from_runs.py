@@ -17,9 +17,10 @@ instead: a suite whose objective differs from the runs' on the same scenarios �
 realistic_effort against the realistic tournament — gets the best of the θ found there.
 Runs on other scenarios are refused, or left out with --skip-mismatched.
 
-With --merge FILE, a row of FILE is kept where it is not above the runs' best (on a tie,
-the row of FILE stays if it already names a run); rows of FILE for pairs the runs do not
-cover, and rows with overrides, are kept as they are.
+With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
+the best so far (on a tie, the row of FILE stays if it names a run); rows of FILE for pairs
+nothing else covers, and rows with overrides, are kept as they are. RESULTS may be an empty
+directory, to merge reference files alone.
 
     scripts/reference_from_runs.py results/suite_robust [--merge suites/robust_reference.csv] [--out FILE]
     scripts/reference_from_runs.py results/compare --plain-as paper --out suites/paper_reference.csv
@@ -158,7 +159,8 @@ def main():
     ap.add_argument("--on", help="evaluate every run's best theta on this suite's problem of the same family and instance")
     ap.add_argument("--skip-mismatched", action="store_true",
                     help="with --on: leave out runs on other scenarios instead of refusing them")
-    ap.add_argument("--merge", help="an existing reference file whose rows are kept where not above")
+    ap.add_argument("--merge", action="append", default=[],
+                    help="an existing reference file whose rows are kept where not above (repeatable)")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
     ap.add_argument("--out")
     a = ap.parse_args()
@@ -167,13 +169,14 @@ def main():
     if a.plain_as and a.on:
         fail("--plain-as and --on exclude each other")
     a.results = os.path.abspath(a.results)
-    a.merge = os.path.abspath(a.merge) if a.merge else None
+    a.merge = [os.path.abspath(m) for m in a.merge]
     a.out = os.path.abspath(a.out) if a.out else None
     os.chdir(ROOT)
     if not os.path.isdir(a.results):
         fail(f"'{a.results}' is not a directory")
-    if a.merge and not os.path.isfile(a.merge):
-        fail(f"--merge '{a.merge}': no such file")
+    for m in a.merge:
+        if not os.path.isfile(m):
+            fail(f"--merge '{m}': no such file")
     if a.out and not os.path.isdir(os.path.dirname(a.out)):
         fail(f"--out '{a.out}': its directory does not exist")
 
@@ -198,21 +201,22 @@ def main():
             fail(f"{where}: a comma or semicolon in '{text}'")
         rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, a.status]
     kept = []  # rows with overrides: passed through
-    if a.merge:
-        with open(a.merge, newline="") as f:
+    for merge in a.merge:
+        with open(merge, newline="") as f:
             lines = [line for line in f if not line.startswith("#")]
         for n, r in enumerate(csv.DictReader(lines), start=2):
             if set(HEADER) - set(r) or any(r[h] is None for h in HEADER):
-                fail(f"{a.merge}: row {n} lacks a column of {','.join(HEADER)}")
+                fail(f"{merge}: row {n} lacks a column of {','.join(HEADER)}")
             if any(";" in r[h] for h in HEADER if h != "overrides") or any("," in r[h] for h in HEADER):
-                fail(f"{a.merge}: row {n} has a comma or semicolon inside a cell")
+                fail(f"{merge}: row {n} has a comma or semicolon inside a cell")
             if r["overrides"]:
-                kept.append([r[h] for h in HEADER])
+                if [r[h] for h in HEADER] not in kept:
+                    kept.append([r[h] for h in HEADER])
                 continue
             try:
                 key, value = (r["problem"], int(r["instance"])), float(r["f_ref"])
             except ValueError as e:
-                fail(f"{a.merge}: row {n}: {e}")
+                fail(f"{merge}: row {n}: {e}")
             names_run = "results/" in r["tuner"]
             if key not in rows or value < float(rows[key][3]) or (value == float(rows[key][3]) and names_run):
                 rows[key] = [r[h] for h in HEADER]

@@ -9,8 +9,8 @@
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
-#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv, then
-#                                               # lowered where a committed run's θ is better on it
+#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME (instance 1) → suites/NAME_reference.csv,
+#                                               # never above a committed row, lowered where a committed run's θ is better
 #   scripts/refresh_reference.sh suite_paper    # lowered to the best runs of results/compare (the nominal problem)
 #   scripts/refresh_reference.sh suite_robust   # lowered to the best runs of results/suite_robust
 #   scripts/refresh_reference.sh reference_runs # the single kept runs → results/reference_runs (docs/problems.md)
@@ -63,6 +63,11 @@ case "${1:-}" in
   suite_*)
     name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
     bash scripts/suite_reference.sh "$name" --out "$tmp"
+    if [ -f "$file" ]; then  # the committed rows: kept where not above (other instances too)
+      empty="$(mktemp -d)"
+      python3 scripts/reference_from_runs.py "$empty" --merge "$tmp" --merge "$file" --out "$tmp"
+      rmdir "$empty"
+    fi
     for dir in results/suite_*/ results/reference_runs/*/; do
       [ -d "$dir" ] || continue
       dir="${dir%/}" other="${dir#results/suite_}"

@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""scripts/reference_from_runs.py against the committed results: the paper suite's rows are
+exactly what the script derives from results/compare (every column but the date); a run
+whose best_cost its θ does not give on its problem is refused with exit 2 naming it; --merge
+never raises a row, and merging reference files alone keeps every row of both.
+
+    reference_from_runs_test.py AUVTUNE_BINARY SOURCE_DIR"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+binary, root = sys.argv[1], sys.argv[2]
+script = os.path.join(root, "scripts", "reference_from_runs.py")
+env = dict(os.environ, AUVTUNE=binary)
+failures = []
+
+
+def run(*args):
+    return subprocess.run([sys.executable, script, *args], capture_output=True, text=True, env=env)
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+with tempfile.TemporaryDirectory() as d:
+    out = os.path.join(d, "paper.csv")
+    p = run(os.path.join(root, "results", "compare"), "--plain-as", "paper", "--out", out)
+    check(p.returncode == 0, f"paper: exit {p.returncode}: {p.stderr}")
+    if p.returncode == 0:
+        made, committed = rows(out), rows(os.path.join(root, "suites", "paper_reference.csv"))
+        strip = lambda rs: [{k: v for k, v in r.items() if k != "date"} for r in rs]
+        check(strip(made) == strip(committed), f"paper rows differ from the committed ones:\n{made}\n{committed}")
+
+    # A run whose best_cost is not what its θ gives on its problem (made with --set, say).
+    source = os.path.join(root, "results", "reference_runs")
+    bad = os.path.join(d, "bad", "run")
+    shutil.copytree(os.path.join(source, sorted(os.listdir(source))[0]), bad)
+    with open(os.path.join(bad, "summary.json")) as f:
+        s = json.load(f)
+    s["best_cost"] = s["best_cost"] * 0.5
+    with open(os.path.join(bad, "summary.json"), "w") as f:
+        json.dump(s, f)
+    p = run(os.path.join(d, "bad"), "--out", os.path.join(d, "bad.csv"))
+    check(p.returncode == 2 and "gives" in p.stderr and "bad/run" in p.stderr, f"bad run: exit {p.returncode}: {p.stderr}")
+    check(not os.path.exists(os.path.join(d, "bad.csv")), "a refused run left a file behind")
+
+    # --merge: a lower row of the file stays; the file's other rows stay; files alone merge.
+    low = os.path.join(d, "low.csv")
+    with open(low, "w") as f:
+        f.write("problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n"
+                "paper/smc,1,,1.5,made up,1,1,2000-01-01,provisional\n"
+                "paper/smc,7,,3.0,made up,1,1,2000-01-01,provisional\n")
+    p = run(os.path.join(root, "results", "compare"), "--plain-as", "paper", "--merge", low, "--out", out)
+    check(p.returncode == 0, f"merge: exit {p.returncode}: {p.stderr}")
+    if p.returncode == 0:
+        got = {(r["problem"], r["instance"]): r["f_ref"] for r in rows(out)}
+        check(got.get(("paper/smc", "1")) == "1.5", f"merge raised a lower row: {got}")
+        check(got.get(("paper/smc", "7")) == "3.0", f"merge dropped a row: {got}")
+        check(len(got) == 5, f"merge: {len(got)} rows")
+    empty = os.path.join(d, "empty")
+    os.mkdir(empty)
+    p = run(empty, "--merge", low, "--merge", os.path.join(root, "suites", "paper_reference.csv"), "--out", out)
+    check(p.returncode == 0 and len(rows(out)) == 5, f"files alone: exit {p.returncode}: {p.stderr}")
+    p = run(empty, "--out", out)
+    check(p.returncode == 2 and "no usable runs" in p.stderr, f"nothing to do: exit {p.returncode}: {p.stderr}")
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("reference_from_runs: ok")
