@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""scripts/reference_from_runs.py against the committed results: the paper suite's rows are
-exactly what the script derives from results/compare (every column but the date); a run
+"""scripts/reference_from_runs.py against the committed results: the paper suite's rows that
+name results/compare are exactly what the script derives from it (every column but the date); a run
 whose best_cost its θ does not give on its problem is refused with exit 2 naming it; --merge
 never raises a row, and merging reference files alone keeps every row of both.
 
@@ -38,7 +38,8 @@ with tempfile.TemporaryDirectory() as d:
     p = run(os.path.join(root, "results", "compare"), "--plain-as", "paper", "--out", out)
     check(p.returncode == 0, f"paper: exit {p.returncode}: {p.stderr}")
     if p.returncode == 0:
-        made, committed = rows(out), rows(os.path.join(root, "suites", "paper_reference.csv"))
+        made = rows(out)
+        committed = [r for r in rows(os.path.join(root, "suites", "paper_reference.csv")) if "results/compare/" in r["tuner"]]
         strip = lambda rs: [{k: v for k, v in r.items() if k != "date"} for r in rs]
         check(strip(made) == strip(committed), f"paper rows differ from the committed ones:\n{made}\n{committed}")
 
@@ -70,8 +71,13 @@ with tempfile.TemporaryDirectory() as d:
         check(len(got) == 5, f"merge: {len(got)} rows")
     empty = os.path.join(d, "empty")
     os.mkdir(empty)
+    paper = rows(os.path.join(root, "suites", "paper_reference.csv"))
     p = run(empty, "--merge", low, "--merge", os.path.join(root, "suites", "paper_reference.csv"), "--out", out)
-    check(p.returncode == 0 and len(rows(out)) == 5, f"files alone: exit {p.returncode}: {p.stderr}")
+    check(p.returncode == 0, f"files alone: exit {p.returncode}: {p.stderr}")
+    if p.returncode == 0:
+        got = {(r["problem"], r["instance"]): r["f_ref"] for r in rows(out)}
+        check(len(got) == len({(r["problem"], r["instance"]) for r in paper} | {("paper/smc", "7")}), f"files alone: {len(got)} rows")
+        check(got[("paper/smc", "1")] == "1.5", "files alone: the lower row of the first file was raised")
     p = run(empty, "--out", out)
     check(p.returncode == 2 and "no usable runs" in p.stderr, f"nothing to do: exit {p.returncode}: {p.stderr}")
 

@@ -140,7 +140,10 @@ TEST(SuiteObjectives, ReferenceValuesAreFoundForTheRealisticSuite) {
   const std::optional<ReferenceValue> v = find_reference_value("realistic/smc", 1);
   ASSERT_TRUE(v.has_value());
   EXPECT_GT(v->f_ref, 0.0);
-  EXPECT_FALSE(find_reference_value("paper/smc", 15).has_value());
+  EXPECT_FALSE(find_reference_value("paper/pid", 15).has_value());  // no row: the flagged fallback
+  const std::optional<ReferenceValue> provisional = find_reference_value("paper/smc", 15);
+  ASSERT_TRUE(provisional.has_value());
+  EXPECT_TRUE(provisional->provisional);
 }
 
 // `compare --suite` at a quick size writes the aggregated ECDF and the per-problem tables,
