@@ -101,28 +101,33 @@ void AuvObjective::evaluate_batch_parts_bounded(const std::vector<Eigen::VectorX
   std::vector<double> exact_sum(n, 0.0);  // the sum of a member's exact parts, in mean_of's order
   const auto part_value = [&](const Indices<double>& r) { return uses_effort_ ? scenario_value(objective_, r) : r.objective; };
   const auto bound_of = [&](double sum) { return k == 1 ? sum : sum / kd; };
+  // A member's exact part: kept, and added to its sum (0.0 + f is f: the order of mean_of).
+  const auto take_exact = [&](size_t i, const Indices<double>& r, std::vector<size_t>* next) {
+    const double f = part_value(r);
+    (*parts)[i].push_back(f);
+    exact_sum[i] += f;
+    next->push_back(i);
+  };
   std::vector<size_t> running(n);
   for (size_t i = 0; i < n; ++i) running[i] = i;
   for (int j = 0; j < k && !running.empty(); ++j) {
-    std::vector<Eigen::VectorXd> points;
+    const Scenario& scenario = scenarios_[static_cast<size_t>(j)];
+    std::vector<Eigen::VectorXd> subset;  // the members still running, unless that is all of them
     std::vector<double> thresholds;
     for (size_t i : running) {
-      points.push_back(population[i]);
+      if (running.size() < n) subset.push_back(population[i]);
       thresholds.push_back(k == 1 ? abandon_above[i] : abandon_above[i] * kd - exact_sum[i]);
     }
-    const std::vector<Indices<double>> r =
-        simulate_batch(family_, scenarios_[static_cast<size_t>(j)], points, threads, IndexScope::kSamples, &thresholds);
+    const std::vector<Indices<double>> r = simulate_batch(family_, scenario, running.size() < n ? subset : population,
+                                                          threads, IndexScope::kSamples, &thresholds);
     std::vector<size_t> next, again;  // again: a stop whose bound rounding left not above t
     for (size_t m = 0; m < running.size(); ++m) {
       const size_t i = running[m];
       if (!r[m].abandoned) {
-        const double f = part_value(r[m]);
-        (*parts)[i].push_back(f);
-        exact_sum[i] = j == 0 ? f : exact_sum[i] + f;
-        next.push_back(i);
+        take_exact(i, r[m], &next);
         continue;
       }
-      const double bound = bound_of(j == 0 ? r[m].objective : exact_sum[i] + r[m].objective);
+      const double bound = bound_of(exact_sum[i] + r[m].objective);
       if (bound > abandon_above[i]) {
         (*parts)[i].push_back(r[m].objective);
         (*values)[i] = bound;
@@ -134,15 +139,8 @@ void AuvObjective::evaluate_batch_parts_bounded(const std::vector<Eigen::VectorX
     if (!again.empty()) {
       std::vector<Eigen::VectorXd> full;
       for (size_t i : again) full.push_back(population[i]);
-      const std::vector<Indices<double>> e =
-          simulate_batch(family_, scenarios_[static_cast<size_t>(j)], full, threads, IndexScope::kSamples);
-      for (size_t m = 0; m < again.size(); ++m) {
-        const size_t i = again[m];
-        const double f = part_value(e[m]);
-        (*parts)[i].push_back(f);
-        exact_sum[i] = j == 0 ? f : exact_sum[i] + f;
-        next.push_back(i);
-      }
+      const std::vector<Indices<double>> e = simulate_batch(family_, scenario, full, threads, IndexScope::kSamples);
+      for (size_t m = 0; m < again.size(); ++m) take_exact(again[m], e[m], &next);
       std::sort(next.begin(), next.end());
     }
     running.clear();

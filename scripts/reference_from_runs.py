@@ -34,6 +34,7 @@ given (written whole, then renamed); never edits FILE in place unless it is also
 import argparse
 import csv
 import datetime
+import functools
 import json
 import math
 import os
@@ -73,6 +74,7 @@ def family_of(problem, where):
     return problem.split("/")
 
 
+@functools.lru_cache(maxsize=None)
 def base_of(suite):
     """The suite whose instances are `suite`'s scenarios (its `base`, else itself); None for a set."""
     import tomllib  # Python >= 3.11 (Debian 12); only --on needs it
@@ -90,8 +92,11 @@ def evaluate(key, summary):
     """The objective of `summary`'s best θ on problem key = (id, instance): the problem's own
     objective (the effort-priced value on realistic_effort, the ITAE sum on realistic)."""
     binary = os.environ.get("AUVTUNE", "build/auvtune")
-    r = subprocess.run([binary, "simulate", "--problem", key[0], "--instance", str(key[1]), "--params", summary, "--json"],
-                       capture_output=True, text=True)
+    try:
+        r = subprocess.run([binary, "simulate", "--problem", key[0], "--instance", str(key[1]), "--params", summary,
+                            "--json"], capture_output=True, text=True)
+    except OSError as e:
+        fail(f"cannot run {binary} (set AUVTUNE to the auvtune binary): {e}")
     if r.returncode != 0:
         fail(f"{binary} simulate --problem {key[0]} --instance {key[1]} --params {summary}: {r.stderr.strip()}")
     j = json.loads(r.stdout)
@@ -171,6 +176,9 @@ def main():
     a.results = os.path.abspath(a.results)
     a.merge = [os.path.abspath(m) for m in a.merge]
     a.out = os.path.abspath(a.out) if a.out else None
+    for name in ("AUVTUNE", "AUVTUNE_DATA_DIR"):  # paths given relative to where it was started
+        if os.environ.get(name) and os.sep in os.environ[name]:
+            os.environ[name] = os.path.abspath(os.environ[name])
     os.chdir(ROOT)
     if not os.path.isdir(a.results):
         fail(f"'{a.results}' is not a directory")

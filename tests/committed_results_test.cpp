@@ -187,7 +187,7 @@ TEST(CommittedResults, ReferenceValuesAreTheBestKnownAndTheNamedRunsResimulate) 
     if (!j.contains("best_cost") || !j.contains("controller")) continue;
     std::pair<std::string, int> key;
     if (j.contains("problem")) key = {j.at("problem").get<std::string>(), j.at("instance").get<int>()};
-    else if (e.path().string().find("/results/compare/") != std::string::npos) key = {"paper/" + j.at("controller").get<std::string>(), 1};
+    else if (path.find("/results/compare/") != std::string::npos) key = {"paper/" + j.at("controller").get<std::string>(), 1};
     else continue;
     const auto it = f_ref.find(key);
     if (it == f_ref.end()) continue;
