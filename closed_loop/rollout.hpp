@@ -9,6 +9,7 @@
 #include "controllers/controller.hpp"
 #include "closed_loop/scenario.hpp"
 #include "plant/disturbance.hpp"
+#include "plant/lanes.hpp"
 #include "closed_loop/indices.hpp"
 #include "plant/rk4.hpp"
 
@@ -70,6 +71,11 @@ class ClosedLoop {
   static constexpr int kDim = 6 + kStates;
   using State = Eigen::Matrix<S, kDim, 1>;
   using Law = LawOutput<S, kStates>;
+  // Sharing M⁻¹(−Cν − Dν) between law and plant (share_unforced_): -9 % instructions per
+  // scalar SMC rollout, but +9 % in the lanes kernel, where the extra live lane values cost
+  // more register moves and re-broadcast constants than the shared arithmetic saves
+  // (callgrind, one 40 s SMC chunk); so the lanes do not.
+  static constexpr bool kMayShareUnforced = !IsLanes<S>::value;
 
   // `disturbance_table`: E(t_n) for n = 0..N−1 (process_disturbance), computed once for a
   // batch of rollouts; null: computed at each step. Either way the same values.
@@ -82,7 +88,13 @@ class ClosedLoop {
         disturbance_table_(disturbance_table),
         // The current's earth-frame components, once per rollout instead of at every stage.
         current_x_mps_(scenario.disturbance.current_speed_mps * cos_of(scenario.disturbance.current_direction_rad)),
-        current_y_mps_(scenario.disturbance.current_speed_mps * sin_of(scenario.disturbance.current_direction_rad)) {}
+        current_y_mps_(scenario.disturbance.current_speed_mps * sin_of(scenario.disturbance.current_direction_rad)),
+        // The plant's M⁻¹(−Cν − Dν) is also the law's when the law inverts the plant's own
+        // model, sees the true ν (no measurement noise) and no current shifts ν to ν − JᵀV_c.
+        saturates_(scenario.disturbance.tau_max[0] > 0.0 || scenario.disturbance.tau_max[1] > 0.0 ||
+                   scenario.disturbance.tau_max[2] > 0.0),
+        share_unforced_(kMayShareUnforced && !measurement_on_ && scenario.disturbance.current_speed_mps == 0.0 &&
+                        same_bits(scenario.simulated_plant(), scenario.controller_model)) {}
 
   State initial_state() const {
     State x;
@@ -107,6 +119,7 @@ class ClosedLoop {
       q.nu_body[i] = q.nu_body[i] + S(m.nu_std[i] * nv[i]);
     }
     sin_cos(q.pose_earth[2], &q.sin_psi, &q.cos_psi);
+    q.has_unforced = false;  // of the true ν, not the measured one
     return q;
   }
 
@@ -117,6 +130,10 @@ class ClosedLoop {
     p.nu_body = x.template segment<3>(3);
     sin_cos(p.pose_earth[2], &p.sin_psi, &p.cos_psi);
     p.ref = scenario_.reference.at(t_s);
+    if (kMayShareUnforced && share_unforced_) {
+      p.unforced_accel = plant_.unforced_acceleration(p.nu_body);
+      p.has_unforced = true;
+    }
     return p;
   }
 
@@ -136,7 +153,9 @@ class ClosedLoop {
       nu_rel[0] = nu_rel[0] - (p.cos_psi * S(current_x_mps_) + p.sin_psi * S(current_y_mps_));
       nu_rel[1] = nu_rel[1] - (-p.sin_psi * S(current_x_mps_) + p.cos_psi * S(current_y_mps_));
     }
-    const Vec3<S> nu_dot = plant_.body_acceleration(nu_rel, force);
+    // p.has_unforced only without a current (ν_r = ν): the shared value is the plant's.
+    const Vec3<S> nu_dot = p.has_unforced ? plant_.body_acceleration_from(p.unforced_accel, force)
+                                          : plant_.body_acceleration(nu_rel, force);
     for (int i = 0; i < 3; ++i) {
       xdot[i] = pose_rate[i];
       xdot[3 + i] = nu_dot[i];
@@ -223,6 +242,7 @@ class ClosedLoop {
 
   // Actuator saturation |τ_i| ≤ τ_max,i where τ_max,i > 0 (docs/model.md, beyond the paper).
   Vec3<S> applied(const Vec3<S>& tau) const {
+    if (!saturates_) return tau;  // one test per call on the unlimited default
     Vec3<S> out = tau;
     for (int i = 0; i < 3; ++i) {
       const double m = scenario_.disturbance.tau_max[i];
@@ -239,6 +259,8 @@ class ClosedLoop {
   bool measurement_on_;
   const Vec3<double>* disturbance_table_;
   double current_x_mps_, current_y_mps_;  // V_c (cos β_c, sin β_c)
+  bool saturates_;       // some τ_max,i > 0
+  bool share_unforced_;  // point() computes M⁻¹(−Cν − Dν) once for the law and the plant
   Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
 };
 

@@ -32,7 +32,20 @@ struct ControlPoint {
   Vec3<S> nu_body;     // ν
   S sin_psi, cos_psi;  // of ζ[2], computed once per point by the rollout
   Reference::Sample ref;
+  // M⁻¹(−C(ν)ν − D(ν)ν) of this ν, when the rollout computed it with the model the
+  // controller inverts (the plant's, no current): the law then reuses it instead of
+  // computing it a second time. Same operations on the same values, so the same bits.
+  bool has_unforced = false;
+  Vec3<S> unforced_accel;
 };
+
+// The drift f of the tracking form at p with `model` (the point's shared M⁻¹(−Cν − Dν)
+// if it carries one).
+template <typename S>
+inline Vec3<S> drift_at(const AuvModel& model, const ControlPoint<S>& p) {
+  if (p.has_unforced) return model.tracking_drift_from(p.sin_psi, p.cos_psi, p.nu_body, p.unforced_accel);
+  return model.tracking_drift(p.sin_psi, p.cos_psi, p.nu_body);
+}
 
 template <typename S, int kStates>
 struct LawOutput {
@@ -81,7 +94,7 @@ struct SlidingTerms {
                            const S* integral_of_e) {
     SlidingTerms t;
     t.err = TrackingError<S>::from(p);
-    const Vec3<S> f = model.tracking_drift(p.sin_psi, p.cos_psi, p.nu_body);
+    const Vec3<S> f = drift_at(model, p);
     for (int i = 0; i < 3; ++i) {
       if (integral_of_e == nullptr) {
         t.surface[i] = t.err.e_dot[i] + lambda[i] * t.err.e[i];

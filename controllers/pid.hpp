@@ -47,7 +47,7 @@ class Pid {
 
   void law(const ControlPoint<S>& p, const S* xc, LawOutput<S, kStates>* out) const {
     const TrackingError<S> err = TrackingError<S>::from(p);
-    const Vec3<S> f = model_.tracking_drift(p.sin_psi, p.cos_psi, p.nu_body);
+    const Vec3<S> f = drift_at(model_, p);
     Vec3<S> w;
     for (int i = 0; i < 3; ++i) {
       w[i] = -f[i] + S(p.ref.accel[i]) - kd_[i] * err.e_dot[i] - kp_[i] * err.e[i] - ki_[i] * xc[i];

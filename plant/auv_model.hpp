@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <cstring>
+
 #include "plant/scalar_math.hpp"
 
 namespace auvtune {
@@ -41,6 +43,12 @@ struct AuvParameters {
     return p;
   }
 };
+
+// Whether two parameter sets are the same bits (then the two models compute the same
+// values from the same inputs; == would also call 0.0 and −0.0 equal).
+inline bool same_bits(const AuvParameters& a, const AuvParameters& b) {
+  return std::memcmp(&a, &b, sizeof(AuvParameters)) == 0;
+}
 
 // The model in the form the simulation and the controllers evaluate. Const after
 // construction; every evaluation is a pure function of its arguments.
@@ -84,7 +92,12 @@ class AuvModel {
   // ν̇ = M⁻¹(−C(ν)ν − D(ν)ν + τ) with τ including the disturbance E.
   template <typename S>
   Vec3<S> body_acceleration(const Vec3<S>& nu_body, const Vec3<S>& force_body) const {
-    Vec3<S> a = unforced_acceleration(nu_body);
+    return body_acceleration_from(unforced_acceleration(nu_body), force_body);
+  }
+  // The same, given a = unforced_acceleration(ν) already computed (the rollout shares it
+  // with the control law when both use this model: closed_loop/rollout.hpp).
+  template <typename S>
+  Vec3<S> body_acceleration_from(Vec3<S> a, const Vec3<S>& force_body) const {
     a[0] = a[0] + force_body[0] * S(inv_m_u_);
     a[1] = a[1] + force_body[1] * S(inv_m_v_);
     a[2] = a[2] + force_body[2] * S(inv_m_r_);
@@ -95,7 +108,11 @@ class AuvModel {
   // J̇ = r·dJ/dψ, so J̇ν = r·[−sψ u − cψ v, cψ u − sψ v, 0].
   template <typename S>
   Vec3<S> tracking_drift(const S& sin_psi, const S& cos_psi, const Vec3<S>& nu_body) const {
-    const Vec3<S> a = unforced_acceleration(nu_body);
+    return tracking_drift_from(sin_psi, cos_psi, nu_body, unforced_acceleration(nu_body));
+  }
+  // The same, given a = unforced_acceleration(ν) already computed.
+  template <typename S>
+  Vec3<S> tracking_drift_from(const S& sin_psi, const S& cos_psi, const Vec3<S>& nu_body, const Vec3<S>& a) const {
     const S& u = nu_body[0];
     const S& v = nu_body[1];
     const S& r = nu_body[2];
