@@ -910,6 +910,25 @@ void write_plots_markdown(std::ostream& md, const std::string& controller, const
   }
 }
 
+// What a scenario adds to the paper's nominal one, for the Setup line ("" for none).
+std::string scenario_features(const Scenario& s) {
+  std::ostringstream o;
+  const Disturbance& d = s.disturbance;
+  if (s.mode == ControllerMode::kSampled && s.control_period_steps() > 1)
+    o << ", control period " << format_double(static_cast<double>(s.control_period_steps()) * s.step_s) << " s";
+  if (d.tau_max[0] > 0.0 || d.tau_max[1] > 0.0 || d.tau_max[2] > 0.0)
+    o << ", |τ| ≤ " << format_double(d.tau_max[0]) << " N / " << format_double(d.tau_max[1]) << " N / "
+      << format_double(d.tau_max[2]) << " N·m (0 = unlimited)";
+  if (s.measurement.active()) o << ", measurement noise on the fed-back state";
+  if (d.current_speed_mps != 0.0)
+    o << ", current " << format_double(d.current_speed_mps) << " m/s at " << format_double(d.current_direction_rad) << " rad";
+  if (d.level != 0.0) o << ", process noise " << format_double(d.level) << " per unit normal";
+  if (s.plant_mass_scale != 1.0 || s.plant_damping_scale != 1.0)
+    o << ", plant mass ×" << format_double(s.plant_mass_scale) << " and damping ×" << format_double(s.plant_damping_scale)
+      << " of the model the law inverts";
+  return o.str();
+}
+
 // compare.md's "Setup": controllers, scenario, budget, tuners, runs on disk, wall time.
 void write_setup_markdown(std::ostream& md, const CompareConfig& config, const ReportSetup& setup, int loaded,
                           int planned, const Sessions& sessions, double run_wall) {
@@ -917,10 +936,19 @@ void write_setup_markdown(std::ostream& md, const CompareConfig& config, const R
   md << "- Controllers: ";
   for (size_t i = 0; i < config.controllers.size(); ++i)
     md << (i ? ", " : "") << family_name(config.controllers[i]);
-  md << "; objective O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one rollout (docs/indices.md), the paper's bounds (docs/tuners.md).\n";
-  md << "- Scenario: `" << config.scenario.name << "`" << (config.scenario_file.empty() ? " (built-in)" : " from " + config.scenario_file)
-     << ", step " << format_double(config.scenario.step_s) << " s, horizon " << format_double(config.scenario.horizon_s)
-     << " s, mode " << (config.scenario.mode == ControllerMode::kContinuous ? "continuous" : "sampled");
+  if (config.problem.empty()) {
+    md << "; objective O(θ) = ITAE_x + ITAE_y + ITAE_ψ of one rollout (docs/indices.md), the paper's bounds (docs/tuners.md).\n";
+    md << "- Scenario: `" << config.scenario.name << "`" << (config.scenario_file.empty() ? " (built-in)" : " from " + config.scenario_file);
+  } else {  // a suite problem: its own objective and scenario(s), the family's bounds
+    md << "; objective O(θ) of problem `" << config.problem << "` (below; docs/problems.md), the family's bounds "
+          "(docs/tuners.md).\n";
+    md << "- Scenario: instance " << config.instance << " of `" << config.problem << "`";
+    if (config.objective.scenario_set.size() > 1)
+      md << " (the first of its " << config.objective.scenario_set.size() << " scenarios; the others are drawn alike)";
+  }
+  md << ", step " << format_double(config.scenario.step_s) << " s, horizon " << format_double(config.scenario.horizon_s)
+     << " s, mode " << (config.scenario.mode == ControllerMode::kContinuous ? "continuous" : "sampled")
+     << scenario_features(config.scenario);
   if (!config.overrides.empty()) {
     md << ", overrides:";
     for (const std::string& o : config.overrides) md << " `" << o << "`";

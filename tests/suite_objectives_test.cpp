@@ -18,6 +18,7 @@
 #include "problems/problem.hpp"
 #include "problems/reference_value.hpp"
 #include "support/csv.hpp"
+#include "support/format.hpp"
 
 namespace auvtune {
 namespace {
@@ -192,6 +193,13 @@ TEST(SuiteCompare, WritesTheAggregatedEcdfAndPerProblemTablesAndTargetsComeFromR
     for (int c = 0; c < 3; ++c) EXPECT_LE(again.peak_abs_tau[c], p.scenario.disturbance.tau_max[c]) << id;
   }
   EXPECT_NE(md.find("Best run per problem and its applied force"), std::string::npos);
+  // Each problem's Setup names the problem's scenario and what it adds, not the paper's.
+  const Problem smc_problem = make_problem("realistic/smc", 1, {"simulation.horizon=0.5"});
+  const std::string setup = read(dir / "problems" / "realistic_smc" / "instance-1" / "compare.md");
+  EXPECT_NE(setup.find("- Scenario: instance 1 of `realistic/smc`"), std::string::npos) << setup.substr(0, 2000);
+  EXPECT_NE(setup.find("|τ| ≤ " + format_double(smc_problem.scenario.disturbance.tau_max[0]) + " N"), std::string::npos);
+  EXPECT_NE(setup.find("measurement noise on the fed-back state"), std::string::npos);
+  EXPECT_EQ(setup.find("(built-in)"), std::string::npos);
   r = run(base + "--tuners random_search,pso,nlopt:GN_DIRECT_L --resume --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read(targets), before) << "targets come from f_ref, not from the runs";
