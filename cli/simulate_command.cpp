@@ -144,7 +144,28 @@ void add_simulate_command(CLI::App& app) {
       nonfinite_as_text(&j);
       std::cout << j.dump() << std::endl;
     } else {
-      print_table(trace_to_stdout ? stderr : stdout, family_name(family), p, r, scenario);
+      FILE* out = trace_to_stdout ? stderr : stdout;
+      print_table(out, family_name(family), p, r, scenario);
+      if (!target.objective.is_default()) {
+        // The table is of the problem's first scenario; what the problem minimises is this.
+        const AuvObjective problem_objective(family, scenario, AuvObjectiveOptions{}, target.objective);
+        std::vector<double> parts;
+        const double value = problem_objective.evaluate_parts(p.theta, &parts);
+        const std::vector<std::string> names = part_names(target.objective);
+        std::fprintf(out, "problem %s instance %d: objective %s%s = %.6f", target.problem.c_str(), target.instance,
+                     target.objective.kind.c_str(),
+                     target.objective.scenario_set.empty()
+                         ? ""
+                         : (" (mean over " + std::to_string(target.objective.scenario_set.size()) + " scenarios)").c_str(),
+                     value);
+        if (names.size() > 1) {
+          std::fprintf(out, "; parts");
+          for (std::size_t i = 0; i < names.size() && i < parts.size(); ++i)
+            std::fprintf(out, " %s %.6f", names[i].c_str(), parts[i]);
+          std::fprintf(out, " (the table above is of the first)");
+        }
+        std::fprintf(out, "\n");
+      }
     }
   });
 }

@@ -3,10 +3,13 @@
 // reports/suite_report.hpp). Short horizons and tiny budgets.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
 #include "closed_loop/batch_rollout.hpp"
@@ -134,6 +137,14 @@ TEST(SuiteObjectives, TuneTraceCarriesOneValueColumnPerInstanceAndCountsRollouts
   const CliRun s = run("simulate --problem robust/pid --params centre --set horizon=0.5 --json");
   ASSERT_EQ(s.exit_code, 0) << s.output;
   EXPECT_NE(s.output.find("\"instance_5\""), std::string::npos) << s.output;
+  // The text table says so too (its indices are of the first scenario), with the same value.
+  const CliRun text = run("simulate --problem robust/pid --params centre --set horizon=0.5");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  const nlohmann::json j = nlohmann::json::parse(s.output);
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "objective itae (mean over 4 scenarios) = %.6f; parts instance_2 %.6f",
+                j["problem_objective"]["value"].get<double>(), j["problem_objective"]["values"]["instance_2"].get<double>());
+  EXPECT_NE(text.output.find(expected), std::string::npos) << text.output;
   std::filesystem::remove_all(dir);
 }
 
