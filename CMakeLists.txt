@@ -264,6 +264,9 @@ if(AUVTUNE_BUILD_TESTS)
   # scripts/reference_from_runs.py: the paper suite's committed f_ref rows re-derived, bad runs refused.
   add_test(NAME reference_from_runs COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/reference_from_runs_test.py
                                            $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
+  # scripts/transfer_table.py: each tournament's best run re-simulated gives its recorded cost; bad input exit 2.
+  add_test(NAME transfer_table COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/transfer_table_test.py
+                                       $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
   # Seeded random corruptions of the scenario file, --set and a params file: exit 0 or 2, never a crash.
   add_test(NAME mutation COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/mutation_test.py
                                  $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR} 240)
