@@ -12,11 +12,12 @@
 #   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME (instance 1) → suites/NAME_reference.csv,
 #                                               # never above a committed row, lowered where a committed run's θ is better
 #   scripts/refresh_reference.sh suite_paper    # lowered to the best runs of results/compare (the nominal problem)
-#   scripts/refresh_reference.sh suite_robust   # lowered to the best runs of results/suite_robust
+#   scripts/refresh_reference.sh suite_robust   # instance 1: the best runs of results/suite_robust; 2-3: PSO and CRS2 at 5000
 #   scripts/refresh_reference.sh reference_runs # the single kept runs → results/reference_runs (docs/problems.md)
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
 #   scripts/refresh_reference.sh report_realistic      # its reports rebuilt from the runs (--report-only), e.g. after a new f_ref
+#   scripts/refresh_reference.sh transfer       # scripts/transfer_table.py → results/suite_robust/transfer.csv
 #   scripts/refresh_reference.sh report_robust
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
@@ -39,6 +40,8 @@ case "${1:-}" in
   report_realistic|report_robust)
     build/auvtune compare --suite "${1#report_}" --instance 1 --seeds 5 --budget 2000 \
             --out "results/suite_${1#report_}" --report-only ;;
+  transfer)  # every suite tournament's best θ per family priced on the others (README, robust verdict)
+    python3 scripts/transfer_table.py results/suite_realistic results/suite_robust --out results/suite_robust/transfer.csv ;;
   reference_runs)
     build/auvtune tune --problem realistic_effort/sta --instance 1 --tuner nlopt:GN_CRS2_LM --budget 5000 --seed 1 \
             --threads 2 --quiet --out results/reference_runs/realistic_effort_sta_crs2_seed1 --force
@@ -52,8 +55,11 @@ case "${1:-}" in
     merge=(); [ -f "$file" ] && merge=(--merge "$file")
     if [ "$name" = paper ]; then
       python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp"
-    else
-      python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --out "$tmp"
+    else  # instance 1 from the tournament; instances 2-3 (no tournament): PSO and CRS2 at 5000
+      others="$(mktemp)"
+      bash scripts/suite_reference.sh robust --instance 2-3 --out "$others"
+      python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --merge "$others" --out "$tmp"
+      rm -f "$others"
     fi
     mv "$tmp" "$file" ;;
   # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered
