@@ -15,7 +15,10 @@ another problem, is refused (exit 2), as is a tournament whose compare.json has 
 With --on SUITE, every run's best θ is evaluated on SUITE/<family> at the run's instance
 instead: a suite whose objective differs from the runs' on the same scenarios —
 realistic_effort against the realistic tournament — gets the best of the θ found there.
-Runs on other scenarios are refused, or left out with --skip-mismatched.
+Runs on other scenarios are refused, or left out with --skip-mismatched; with --any-suite
+they are taken too, each θ evaluated on SUITE/<family> at the run's instance number — any
+θ's value is an upper bound of a problem's best, wherever it was tuned (the robust
+tournament's θ priced on realistic instance 1).
 
 With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
 the best so far (on a tie, the row of FILE stays if it names a run); rows of FILE for pairs
@@ -143,7 +146,7 @@ def collect(a):
         evaluated = False
         if a.on:
             run_suite = key[0].split("/")[0]
-            if base_of(run_suite) is None or base_of(run_suite) != base_of(a.on):
+            if (base_of(run_suite) is None or base_of(run_suite) != base_of(a.on)) and not a.any_suite:
                 if a.skip_mismatched:
                     continue
                 fail(f"{where}: a run of suite '{run_suite}', whose instances are not those of '{a.on}'")
@@ -164,6 +167,9 @@ def main():
     ap.add_argument("--on", help="evaluate every run's best theta on this suite's problem of the same family and instance")
     ap.add_argument("--skip-mismatched", action="store_true",
                     help="with --on: leave out runs on other scenarios instead of refusing them")
+    ap.add_argument("--any-suite", action="store_true",
+                    help="with --on: take runs of any suite too (a theta's value is an upper bound of the best "
+                         "wherever it was tuned), each evaluated at the run's instance number")
     ap.add_argument("--merge", action="append", default=[],
                     help="an existing reference file whose rows are kept where not above (repeatable)")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
@@ -171,6 +177,8 @@ def main():
     a = ap.parse_args()
     if a.skip_mismatched and not a.on:
         fail("--skip-mismatched needs --on")
+    if a.any_suite and not a.on:
+        fail("--any-suite needs --on")
     if a.plain_as and a.on:
         fail("--plain-as and --on exclude each other")
     a.results = os.path.abspath(a.results)

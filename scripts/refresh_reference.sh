@@ -64,8 +64,9 @@ case "${1:-}" in
     mv "$tmp" "$file" ;;
   # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered
   # to a better θ known from a committed tournament or reference run on the same scenarios —
-  # its own (results/suite_NAME), one of another objective evaluated here (--on), and the
-  # kept single runs of results/reference_runs (docs/problems.md lists which decided).
+  # its own (results/suite_NAME), one of another objective evaluated here (--on), the robust
+  # set's θ priced here (--any-suite: any θ's value bounds the best), and the kept single
+  # runs of results/reference_runs (docs/problems.md lists which decided).
   suite_*)
     name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
     bash scripts/suite_reference.sh "$name" --out "$tmp"
@@ -77,8 +78,9 @@ case "${1:-}" in
     for dir in results/suite_*/ results/reference_runs/*/; do
       [ -d "$dir" ] || continue
       dir="${dir%/}" other="${dir#results/suite_}"
-      [ "$other" != robust ] || continue  # a set problem: its instances are means, not scenarios
-      if [ "$other" = "$name" ]; then
+      if [ "$other" = robust ]; then  # a set problem: its θ priced here at the same instance number
+        python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --merge "$tmp" --out "$tmp"
+      elif [ "$other" = "$name" ]; then
         python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
       else
         python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"

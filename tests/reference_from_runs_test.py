@@ -81,6 +81,25 @@ with tempfile.TemporaryDirectory() as d:
     p = run(empty, "--out", out)
     check(p.returncode == 2 and "no usable runs" in p.stderr, f"nothing to do: exit {p.returncode}: {p.stderr}")
 
+# Runs of another suite: refused with --on alone, taken with --any-suite, each θ priced on the
+# target problem; the committed realistic/fsmc row is the robust tournament's best FSMC θ there.
+with tempfile.TemporaryDirectory() as d:
+    out = os.path.join(d, "r.csv")
+    robust = os.path.join(root, "results", "suite_robust", "problems", "robust_fsmc")
+    p = run(robust, "--on", "realistic", "--out", out)
+    check(p.returncode == 2 and "not those of 'realistic'" in p.stderr, f"other suite: exit {p.returncode}: {p.stderr}")
+    p = run(robust, "--any-suite", "--out", out)
+    check(p.returncode == 2 and "needs --on" in p.stderr, f"--any-suite alone: exit {p.returncode}: {p.stderr}")
+    p = run(robust, "--on", "realistic", "--any-suite", "--out", out)
+    check(p.returncode == 0, f"--any-suite: exit {p.returncode}: {p.stderr}")
+    if p.returncode == 0:
+        got = {(r["problem"], r["instance"]): r for r in rows(out)}
+        committed = {(r["problem"], r["instance"]): r for r in rows(os.path.join(root, "suites", "realistic_reference.csv"))}
+        row = got.get(("realistic/fsmc", "1"))
+        check(row is not None and row["f_ref"] == committed[("realistic/fsmc", "1")]["f_ref"],
+              f"--any-suite: {row} against the committed {committed[('realistic/fsmc', '1')]}")
+        check(row is not None and "on robust/fsmc" in row["tuner"], f"--any-suite: the row does not say where θ came from: {row}")
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)
