@@ -926,6 +926,8 @@ std::string scenario_features(const Scenario& s) {
   if (s.plant_mass_scale != 1.0 || s.plant_damping_scale != 1.0)
     o << ", plant mass ×" << format_double(s.plant_mass_scale) << " and damping ×" << format_double(s.plant_damping_scale)
       << " of the model the law inverts";
+  else if (!same_bits(s.simulated_plant(), s.controller_model))
+    o << ", a plant that differs from the model the law inverts";
   return o.str();
 }
 
@@ -944,7 +946,8 @@ void write_setup_markdown(std::ostream& md, const CompareConfig& config, const R
           "(docs/tuners.md).\n";
     md << "- Scenario: instance " << config.instance << " of `" << config.problem << "`";
     if (config.objective.scenario_set.size() > 1)
-      md << " (the first of its " << config.objective.scenario_set.size() << " scenarios; the others are drawn alike)";
+      md << " (what the first of its " << config.objective.scenario_set.size()
+         << " scenarios adds; the others are further instances of the same class)";
   }
   md << ", step " << format_double(config.scenario.step_s) << " s, horizon " << format_double(config.scenario.horizon_s)
      << " s, mode " << (config.scenario.mode == ControllerMode::kContinuous ? "continuous" : "sampled")

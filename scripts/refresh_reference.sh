@@ -57,9 +57,9 @@ case "${1:-}" in
       python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp"
     else  # instance 1 from the tournament; instances 2-3 (no tournament): PSO and CRS2 at 5000
       others="$(mktemp)"
+      trap 'rm -f "$tmp" "$others"' EXIT
       bash scripts/suite_reference.sh robust --instance 2-3 --out "$others"
       python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --merge "$others" --out "$tmp"
-      rm -f "$others"
     fi
     mv "$tmp" "$file" ;;
   # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered

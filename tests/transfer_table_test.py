@@ -34,7 +34,7 @@ with tempfile.TemporaryDirectory() as d:
         with open(os.path.join(results, "tables", "suite_peak_force.csv"), newline="") as f:
             best = {r["problem"].split("/")[1]: r for r in csv.DictReader(f)}
         for family, b in best.items():
-            own = [r for r in rows if r["family"] == family and r["theta"].startswith("realistic best")]
+            own = [r for r in rows if r["family"] == family and r["theta"].startswith("realistic best validated")]
             check(len(own) == 1, f"{family}: {len(own)} rows for its own best run")
             if not own:
                 continue
