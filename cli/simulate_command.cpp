@@ -1,8 +1,10 @@
 // auvtune simulate: one closed-loop rollout, its indices (JSON or a table beside the
 // paper's Table 4) and optionally its trace.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "support/atomic_file.hpp"
 #include "support/parse_number.hpp"
@@ -112,6 +114,24 @@ void add_simulate_command(CLI::App& app) {
       if (file) file->commit();
       else if (!(std::cout << std::flush)) throw std::runtime_error("cannot write the trace to stdout");
     }
+    // A problem whose objective is not the ITAE sum of this one rollout (a scenario set, the
+    // effort-priced sum): its own value, and each scenario's (the indices are of the first).
+    struct ProblemValue {
+      double value;
+      std::vector<std::string> names;
+      std::vector<double> parts;
+      int rollouts;
+    };
+    std::optional<ProblemValue> problem;
+    if (!target.objective.is_default()) {
+      const AuvObjective objective(family, scenario, AuvObjectiveOptions{}, target.objective);
+      ProblemValue v;
+      v.value = objective.evaluate_parts(p.theta, &v.parts);
+      v.names = part_names(target.objective);
+      v.names.resize(std::min(v.names.size(), v.parts.size()));
+      v.rollouts = objective.rollouts_per_evaluation();
+      problem = std::move(v);
+    }
     if (opt->json) {
       nlohmann::json j;
       j["controller"] = family_name(family);
@@ -121,16 +141,12 @@ void add_simulate_command(CLI::App& app) {
       }
       j["params"] = std::vector<double>(p.theta.data(), p.theta.data() + p.theta.size());
       j.update(indices_to_json(r));
-      if (!target.objective.is_default()) {
-        // The problem's own objective (the indices above are of its first scenario): its
-        // value, and with a scenario set each scenario's value (K rollouts).
-        const AuvObjective problem_objective(family, scenario, AuvObjectiveOptions{}, target.objective);
-        std::vector<double> parts;
+      if (problem) {
         j["problem_objective"] = objective_json(target.objective);
-        j["problem_objective"]["value"] = problem_objective.evaluate_parts(p.theta, &parts);
-        const std::vector<std::string> names = part_names(target.objective);
-        for (std::size_t i = 0; i < names.size(); ++i) j["problem_objective"]["values"][names[i]] = parts[i];
-        j["problem_objective"]["rollouts"] = problem_objective.rollouts_per_evaluation();
+        j["problem_objective"]["value"] = problem->value;
+        for (std::size_t i = 0; i < problem->names.size(); ++i)
+          j["problem_objective"]["values"][problem->names[i]] = problem->parts[i];
+        j["problem_objective"]["rollouts"] = problem->rollouts;
       }
       if (opt->gradient) {
         Scenario smoothed = scenario;
@@ -146,22 +162,17 @@ void add_simulate_command(CLI::App& app) {
     } else {
       FILE* out = trace_to_stdout ? stderr : stdout;
       print_table(out, family_name(family), p, r, scenario);
-      if (!target.objective.is_default()) {
-        // The table is of the problem's first scenario; what the problem minimises is this.
-        const AuvObjective problem_objective(family, scenario, AuvObjectiveOptions{}, target.objective);
-        std::vector<double> parts;
-        const double value = problem_objective.evaluate_parts(p.theta, &parts);
-        const std::vector<std::string> names = part_names(target.objective);
+      if (problem) {  // the table is of the problem's first scenario; the problem minimises this
         std::fprintf(out, "problem %s instance %d: objective %s%s = %.6f", target.problem.c_str(), target.instance,
                      target.objective.kind.c_str(),
                      target.objective.scenario_set.empty()
                          ? ""
                          : (" (mean over " + std::to_string(target.objective.scenario_set.size()) + " scenarios)").c_str(),
-                     value);
-        if (names.size() > 1) {
+                     problem->value);
+        if (problem->names.size() > 1) {
           std::fprintf(out, "; parts");
-          for (std::size_t i = 0; i < names.size() && i < parts.size(); ++i)
-            std::fprintf(out, " %s %.6f", names[i].c_str(), parts[i]);
+          for (std::size_t i = 0; i < problem->names.size(); ++i)
+            std::fprintf(out, " %s %.6f", problem->names[i].c_str(), problem->parts[i]);
           std::fprintf(out, " (the table above is of the first)");
         }
         std::fprintf(out, "\n");

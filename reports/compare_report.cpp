@@ -923,11 +923,11 @@ std::string scenario_features(const Scenario& s) {
   if (d.current_speed_mps != 0.0)
     o << ", current " << format_double(d.current_speed_mps) << " m/s at " << format_double(d.current_direction_rad) << " rad";
   if (d.level != 0.0) o << ", process noise " << format_double(d.level) << " per unit normal";
-  if (s.plant_mass_scale != 1.0 || s.plant_damping_scale != 1.0)
-    o << ", plant mass ×" << format_double(s.plant_mass_scale) << " and damping ×" << format_double(s.plant_damping_scale)
-      << " of the model the law inverts";
-  else if (!same_bits(s.simulated_plant(), s.controller_model))
+  if (!same_bits(s.simulated_plant(), s.controller_model)) {  // the rollout's own test
     o << ", a plant that differs from the model the law inverts";
+    if (s.plant_mass_scale != 1.0 || s.plant_damping_scale != 1.0)
+      o << " (mass ×" << format_double(s.plant_mass_scale) << ", damping ×" << format_double(s.plant_damping_scale) << ")";
+  }
   return o.str();
 }
 
