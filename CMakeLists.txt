@@ -264,6 +264,9 @@ if(AUVTUNE_BUILD_TESTS)
   # scripts/reference_from_runs.py: the paper suite's committed f_ref rows re-derived, bad runs refused.
   add_test(NAME reference_from_runs COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/reference_from_runs_test.py
                                            $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
+  # scripts/suite_reference.sh: f_ref rows are the lower kept run, which re-simulates; resumable, bad input exit 2.
+  add_test(NAME suite_reference COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/suite_reference_test.py
+                                        $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
   # scripts/transfer_table.py: each tournament's best run re-simulated gives its recorded cost; bad input exit 2.
   add_test(NAME transfer_table COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/transfer_table_test.py
                                        $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})

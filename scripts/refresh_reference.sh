@@ -13,7 +13,7 @@
 #                                               # never above a committed row, lowered where a committed run's θ is better
 #   scripts/refresh_reference.sh suite_paper    # lowered to the best runs of results/compare (the nominal problem)
 #   scripts/refresh_reference.sh suite_robust   # instance 1: the best runs of results/suite_robust; 2-3: PSO and CRS2 at 5000
-#   scripts/refresh_reference.sh reference_runs # the single kept runs → results/reference_runs (docs/problems.md)
+#   scripts/refresh_reference.sh reference_runs # every kept single run under results/reference_runs made again (docs/problems.md)
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
 #   scripts/refresh_reference.sh report_realistic      # its reports rebuilt from the runs (--report-only), e.g. after a new f_ref
@@ -42,10 +42,15 @@ case "${1:-}" in
             --out "results/suite_${1#report_}" --report-only ;;
   transfer)  # every suite tournament's best θ per family priced on the others (README, robust verdict)
     python3 scripts/transfer_table.py results/suite_realistic results/suite_robust --out results/suite_robust/transfer.csv ;;
-  reference_runs)
-    build/auvtune tune --problem realistic_effort/sta --instance 1 --tuner nlopt:GN_CRS2_LM --budget 5000 --seed 1 \
-            --threads 2 --quiet --out results/reference_runs/realistic_effort_sta_crs2_seed1 --force
-    rm -f results/reference_runs/*/trace.csv ;;  # the summary (best θ) is what a reference needs
+  reference_runs)  # every kept run made again from its own summary: problem, instance, tuner, budget, seed
+    find results/reference_runs -name summary.json | sort | while read -r summary; do
+      dir="$(dirname "$summary")"
+      read -r problem instance tuner budget seed abandon < <(python3 -c 'import json,sys; s = json.load(open(sys.argv[1]))
+print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"], "--early-abandoning" if s.get("early_abandoning") else "")' "$summary")
+      build/auvtune tune --problem "$problem" --instance "$instance" --tuner "$tuner" --budget "$budget" --seed "$seed" \
+              $abandon --threads 2 --quiet --out "$dir" --force > /dev/null
+      rm -f "$dir/trace.csv"  # the summary (best θ) is what a reference needs
+    done ;;
   # Reference files are built in a temporary copy and moved over the committed one only when
   # every step has succeeded. The paper suite's instance 1 is the nominal problem of the
   # committed tournament, and a robust evaluation costs 4 rollouts: their f_ref are the best
