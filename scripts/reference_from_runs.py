@@ -20,6 +20,9 @@ they are taken too, each θ evaluated on SUITE/<family> at the run's instance nu
 θ's value is an upper bound of a problem's best, wherever it was tuned (the robust
 tournament's θ priced on realistic instance 1).
 
+With --need-tuners K, a (problem, instance) whose runs come from fewer than K tuners is
+written with status provisional (PSO's run kept, CRS2's not made yet).
+
 With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
 the best so far (on a tie, the row of FILE stays if it names a run); rows of FILE for pairs
 nothing else covers, and rows with overrides, are kept as they are. RESULTS may be an empty
@@ -173,6 +176,8 @@ def main():
     ap.add_argument("--merge", action="append", default=[],
                     help="an existing reference file whose rows are kept where not above (repeatable)")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
+    ap.add_argument("--need-tuners", type=int, default=0, metavar="K",
+                    help="a (problem, instance) whose runs come from fewer than K tuners gets status provisional")
     ap.add_argument("--out")
     a = ap.parse_args()
     if a.skip_mismatched and not a.on:
@@ -215,7 +220,8 @@ def main():
             text = f"{s['tuner']} on {s['problem']} (its best theta evaluated here - the lowest of {where}: {what})"
         if "," in text or ";" in text:
             fail(f"{where}: a comma or semicolon in '{text}'")
-        rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, a.status]
+        status = "provisional" if len(tuners[key]) < a.need_tuners else a.status
+        rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, status]
     kept = []  # rows with overrides: passed through
     for merge in a.merge:
         with open(merge, newline="") as f:

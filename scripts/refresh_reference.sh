@@ -9,10 +9,11 @@
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
-#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME (instance 1) → suites/NAME_reference.csv,
+#   scripts/refresh_reference.sh suite_NAME     # scripts/suite_reference.sh NAME → suites/NAME_reference.csv: instances 2..
+#                                               # from the runs kept in results/reference_runs/NAME (missing ones made);
 #                                               # never above a committed row, lowered where a committed run's θ is better
-#   scripts/refresh_reference.sh suite_paper    # lowered to the best runs of results/compare (the nominal problem)
-#   scripts/refresh_reference.sh suite_robust   # instance 1: the best runs of results/suite_robust; 2-3: PSO and CRS2 at 5000
+#   scripts/refresh_reference.sh suite_paper    # instance 1: the best runs of results/compare (the nominal problem)
+#   scripts/refresh_reference.sh suite_robust   # instance 1: the best runs of results/suite_robust
 #   scripts/refresh_reference.sh reference_runs # every kept single run under results/reference_runs made again (docs/problems.md)
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
@@ -52,45 +53,45 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"], "--early-
       rm -f "$dir/trace.csv"  # the summary (best θ) is what a reference needs
     done ;;
   # Reference files are built in a temporary copy and moved over the committed one only when
-  # every step has succeeded. The paper suite's instance 1 is the nominal problem of the
-  # committed tournament, and a robust evaluation costs 4 rollouts: their f_ref are the best
-  # runs of those tournaments, never raised above a lower committed row.
-  suite_paper|suite_robust)
-    name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
-    merge=(); [ -f "$file" ] && merge=(--merge "$file")
-    if [ "$name" = paper ]; then
-      python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp"
-    else  # instance 1 from the tournament; instances 2-3 (no tournament): PSO and CRS2 at 5000
-      others="$(mktemp)"
-      trap 'rm -f "$tmp" "$others"' EXIT
-      bash scripts/suite_reference.sh robust --instance 2-3 --out "$others"
-      python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --merge "$others" --out "$tmp"
-    fi
-    mv "$tmp" "$file" ;;
-  # Any other suite: PSO and CRS2 at budget 5000 (scripts/suite_reference.sh), then lowered
-  # to a better θ known from a committed tournament or reference run on the same scenarios —
-  # its own (results/suite_NAME), one of another objective evaluated here (--on), the robust
-  # set's θ priced here (--any-suite: any θ's value bounds the best), and the kept single
-  # runs of results/reference_runs (docs/problems.md lists which decided).
+  # every step has succeeded. Instances 2.. of every suite: PSO and CRS2 at budget 5000, seed 1,
+  # kept in results/reference_runs/<suite> (scripts/suite_reference.sh --keep-runs: runs already
+  # there are taken, missing ones made — hours of this machine when none are there), each row
+  # naming its run. Instance 1: the paper suite's is the nominal problem of the committed
+  # tournament, and a robust evaluation costs 4 rollouts — their f_ref are the best runs of
+  # those tournaments; any other suite's is PSO and CRS2 at 5000, lowered below.
   suite_*)
-    name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)"
-    bash scripts/suite_reference.sh "$name" --out "$tmp"
-    if [ -f "$file" ]; then  # the committed rows: kept where not above (other instances too)
-      empty="$(mktemp -d)"
-      python3 scripts/reference_from_runs.py "$empty" --merge "$tmp" --merge "$file" --out "$tmp"
-      rmdir "$empty"
+    name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)" kept="$(mktemp)"
+    trap 'rm -f "$tmp" "$kept"' EXIT
+    last="$(build/auvtune problems --suite "$name" --json | python3 -c 'import json,sys; print(min(p["instances"] for p in json.load(sys.stdin)))')"
+    if [ "$last" -ge 2 ]; then
+      bash scripts/suite_reference.sh "$name" --instance "2-$last" --keep-runs "results/reference_runs/$name" --jobs 2 --out "$kept"
+      python3 scripts/reference_from_runs.py "results/reference_runs/$name" --out "$kept"  # the same values, naming the runs
     fi
-    for dir in results/suite_*/ results/reference_runs/*/; do
-      [ -d "$dir" ] || continue
-      dir="${dir%/}" other="${dir#results/suite_}"
-      if [ "$other" = robust ]; then  # a set problem: its θ priced here at the same instance number
-        python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --merge "$tmp" --out "$tmp"
-      elif [ "$other" = "$name" ]; then
-        python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
-      else
-        python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"
-      fi
-    done
+    merge=(); [ -f "$file" ] && merge=(--merge "$file")
+    [ -s "$kept" ] && merge=(--merge "$kept" "${merge[@]}")
+    case "$name" in
+      paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp" ;;
+      robust) python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --out "$tmp" ;;
+      *)  # then lowered to a better θ known from a committed tournament or reference run on the
+          # same scenarios — its own (results/suite_NAME), one of another objective evaluated here
+          # (--on), the robust set's θ priced here (--any-suite: any θ's value bounds the best), and
+          # the kept single runs of results/reference_runs (docs/problems.md lists which decided)
+        bash scripts/suite_reference.sh "$name" --out "$tmp"
+        empty="$(mktemp -d)"
+        python3 scripts/reference_from_runs.py "$empty" --merge "$tmp" "${merge[@]}" --out "$tmp"
+        rmdir "$empty"
+        for dir in results/suite_*/ results/reference_runs/*/; do
+          [ -d "$dir" ] || continue
+          dir="${dir%/}" other="${dir#results/suite_}"
+          if [ "$other" = robust ]; then  # a set problem: its θ priced here at the same instance number
+            python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --merge "$tmp" --out "$tmp"
+          elif [ "$other" = "$name" ] || [ "$dir" = "results/reference_runs/$name" ]; then
+            python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
+          else
+            python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"
+          fi
+        done ;;
+    esac
     mv "$tmp" "$file" ;;
   *) echo "refresh_reference.sh: unknown mode '${1:-}'" >&2; sed -n '2,25p' "$0" >&2; exit 2 ;;
 esac

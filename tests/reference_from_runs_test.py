@@ -46,7 +46,7 @@ with tempfile.TemporaryDirectory() as d:
     # A run whose best_cost is not what its θ gives on its problem (made with --set, say).
     source = os.path.join(root, "results", "reference_runs")
     bad = os.path.join(d, "bad", "run")
-    shutil.copytree(os.path.join(source, sorted(os.listdir(source))[0]), bad)
+    shutil.copytree(os.path.join(source, "realistic_effort_sta_crs2_seed1"), bad)
     with open(os.path.join(bad, "summary.json")) as f:
         s = json.load(f)
     s["best_cost"] = s["best_cost"] * 0.5
@@ -80,6 +80,14 @@ with tempfile.TemporaryDirectory() as d:
         check(got[("paper/smc", "1")] == "1.5", "files alone: the lower row of the first file was raised")
     p = run(empty, "--out", out)
     check(p.returncode == 2 and "no usable runs" in p.stderr, f"nothing to do: exit {p.returncode}: {p.stderr}")
+
+    # --need-tuners K: a pair whose runs come from fewer than K tuners is provisional.
+    one = os.path.join(d, "one", "run")
+    shutil.copytree(os.path.join(source, "realistic_effort_sta_crs2_seed1"), one)
+    for k, status in ((1, "final"), (2, "provisional")):
+        p = run(os.path.join(d, "one"), "--need-tuners", str(k), "--out", out)
+        check(p.returncode == 0 and [r["status"] for r in rows(out)] == [status],
+              f"--need-tuners {k}: exit {p.returncode}: {p.stderr} {rows(out) if p.returncode == 0 else ''}")
 
 # Runs of another suite: refused with --on alone, taken with --any-suite, each θ priced on the
 # target problem; the committed realistic/fsmc row is the robust tournament's best FSMC θ there.
