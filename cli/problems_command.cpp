@@ -1,10 +1,13 @@
 // auvtune problems: the benchmark problems of the suites (problems/problem.hpp).
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
 #include "problems/problem.hpp"
+#include "problems/reference_value.hpp"
 #include "support/format.hpp"
 
 namespace auvtune {
@@ -40,7 +43,30 @@ nlohmann::json to_json(const Suite& suite, const Problem& p) {
   if (!p.set_instances.empty()) j["instance_1_averages_base_instances"] = p.set_instances;
   j["description"] = p.description;
   j["scenario_class"] = suite.scenario;
+  // The committed f_ref of each instance that has one (suites/<suite>_reference.csv, the
+  // problem as defined: no overrides), which fixes the tournament's targets.
+  nlohmann::json refs = nlohmann::json::array();
+  for (int k = 1; k <= suite.instances; ++k) {
+    const std::optional<ReferenceValue> v = find_reference_value(p.id, k);
+    if (!v) continue;
+    refs.push_back({{"instance", k}, {"f_ref", v->f_ref}, {"status", v->provisional ? "provisional" : "final"},
+                    {"source", v->source}});
+  }
+  j["reference_values"] = refs;
   return j;
+}
+
+// "f_ref for 15 of 15 instances (3 provisional)" for the text listing.
+std::string reference_coverage(const Suite& suite, const Problem& p) {
+  int found = 0, provisional = 0;
+  for (int k = 1; k <= suite.instances; ++k) {
+    const std::optional<ReferenceValue> v = find_reference_value(p.id, k);
+    found += v ? 1 : 0;
+    provisional += v && v->provisional ? 1 : 0;
+  }
+  std::string text = "f_ref for " + std::to_string(found) + " of " + std::to_string(suite.instances) + " instances";
+  if (provisional > 0) text += " (" + std::to_string(provisional) + " provisional)";
+  return text;
 }
 
 }  // namespace
@@ -64,7 +90,7 @@ void add_problems_command(CLI::App& app) {
                     << (rollouts_per_evaluation(p) > 1 ? " (mean of " + std::to_string(rollouts_per_evaluation(p)) +
                                                              " rollouts)"
                                                        : std::string())
-                    << "  " << p.family->description << "\n";
+                    << "  " << p.family->description << "; " << reference_coverage(suite, p) << "\n";
         }
       }
     }

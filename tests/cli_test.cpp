@@ -10,9 +10,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace {
 
@@ -318,6 +321,53 @@ TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
   const auvtune::testing::CliRun r = auvtune::testing::run("--version");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("auvtune 0.2.0"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// `problems --suite S --json`: every problem with its dimension, bounds and instance count,
+// and the committed f_ref of each instance exactly as suites/<S>_reference.csv states it
+// (read here line by line, not through the library's reader).
+TEST(Problems, JsonListsDimensionsBoundsInstancesAndTheCommittedReferenceValues) {
+  for (const std::string suite : {"paper", "realistic", "robust"}) {
+    const auvtune::testing::CliRun r = auvtune::testing::run("problems --suite " + suite + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto all = nlohmann::json::parse(r.output);
+    ASSERT_EQ(all.size(), 4u) << suite;
+    std::map<std::pair<std::string, int>, std::pair<double, std::string>> csv;  // (id, k) -> (f_ref, status)
+    std::ifstream in(std::string(AUVTUNE_TEST_SOURCE_DIR) + "/suites/" + suite + "_reference.csv");
+    std::string line;
+    std::getline(in, line);  // header: problem,instance,overrides,f_ref,tuner,budget,seed,date,status
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+      ASSERT_EQ(cells.size(), 9u) << line;
+      if (!cells[2].empty()) continue;  // a row for a tournament with overrides
+      csv[{cells[0], std::stoi(cells[1])}] = {std::stod(cells[3]), cells[8]};
+    }
+    std::size_t listed = 0;
+    for (const auto& p : all) {
+      const std::string id = p["id"];
+      EXPECT_EQ(p["lower_bounds"].size(), p["dimension"].get<std::size_t>()) << id;
+      EXPECT_EQ(p["upper_bounds"].size(), p["dimension"].get<std::size_t>()) << id;
+      EXPECT_EQ(p["parameter_names"].size(), p["dimension"].get<std::size_t>()) << id;
+      EXPECT_EQ(p["instances"], suite == "robust" ? 3 : 15) << id;
+      for (const auto& v : p["reference_values"]) {
+        const auto it = csv.find({id, v["instance"].get<int>()});
+        ASSERT_NE(it, csv.end()) << id << " instance " << v["instance"] << ": listed but not in the file";
+        EXPECT_EQ(v["f_ref"].get<double>(), it->second.first) << id << " instance " << v["instance"];
+        EXPECT_EQ(v["status"], it->second.second) << id << " instance " << v["instance"];
+        ++listed;
+      }
+    }
+    EXPECT_EQ(listed, csv.size()) << suite << ": every row of the file is listed once";
+  }
+  const auvtune::testing::CliRun bad = auvtune::testing::run("problems --suite no_such_suite --json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("no_such_suite"), std::string::npos) << bad.output;
 }
 
 }  // namespace
