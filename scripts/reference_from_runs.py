@@ -24,7 +24,8 @@ With --need-tuners K, a (problem, instance) whose runs come from fewer than K tu
 written with status provisional (PSO's run kept, CRS2's not made yet).
 
 With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
-the best so far (on a tie, the row of FILE stays if it names a run); rows of FILE for pairs
+the best so far (on a tie, the row of FILE replaces it only if it is better documented: a
+final row over a provisional one, then one that names a run over one that does not); rows of FILE for pairs
 nothing else covers, and rows with overrides, are kept as they are. RESULTS may be an empty
 directory, to merge reference files alone.
 
@@ -222,6 +223,9 @@ def main():
             fail(f"{where}: a comma or semicolon in '{text}'")
         status = "provisional" if len(tuners[key]) < a.need_tuners else a.status
         rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, status]
+    def rank(status, how):  # on a tie the better-documented row stays: final over provisional, then naming a run
+        return (status == "final", "results/" in how)
+
     kept = []  # rows with overrides: passed through
     for merge in a.merge:
         with open(merge, newline="") as f:
@@ -239,8 +243,8 @@ def main():
                 key, value = (r["problem"], int(r["instance"])), float(r["f_ref"])
             except ValueError as e:
                 fail(f"{merge}: row {n}: {e}")
-            names_run = "results/" in r["tuner"]
-            if key not in rows or value < float(rows[key][3]) or (value == float(rows[key][3]) and names_run):
+            if key not in rows or value < float(rows[key][3]) or (value == float(rows[key][3]) and
+                                                                   rank(r["status"], r["tuner"]) > rank(rows[key][8], rows[key][4])):
                 rows[key] = [r[h] for h in HEADER]
 
     def order(k):

@@ -14,7 +14,8 @@
 #                                               # never above a committed row, lowered where a committed run's θ is better
 #   scripts/refresh_reference.sh suite_paper    # instance 1: the best runs of results/compare (the nominal problem)
 #   scripts/refresh_reference.sh suite_robust   # instance 1: the best runs of results/suite_robust
-#   scripts/refresh_reference.sh reference_runs # every kept single run under results/reference_runs made again (docs/problems.md)
+#   scripts/refresh_reference.sh reference_runs # every kept run under results/reference_runs made again (docs/problems.md),
+#                                               # resumable (in runs/reference-runs-remake until all are done)
 #   scripts/refresh_reference.sh tournament_realistic  # compare --suite realistic (5 seeds, budget 2000) → results/suite_realistic
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
 #   scripts/refresh_reference.sh report_realistic      # its reports rebuilt from the runs (--report-only), e.g. after a new f_ref
@@ -43,29 +44,46 @@ case "${1:-}" in
             --out "results/suite_${1#report_}" --report-only ;;
   transfer)  # every suite tournament's best θ per family priced on the others (README, robust verdict)
     python3 scripts/transfer_table.py results/suite_realistic results/suite_robust --out results/suite_robust/transfer.csv ;;
-  reference_runs)  # every kept run made again from its own summary: problem, instance, tuner, budget, seed
-    find results/reference_runs -name summary.json | sort | while read -r summary; do
-      dir="$(dirname "$summary")"
-      read -r problem instance tuner budget seed abandon < <(python3 -c 'import json,sys; s = json.load(open(sys.argv[1]))
-print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"], "--early-abandoning" if s.get("early_abandoning") else "")' "$summary")
-      build/auvtune tune --problem "$problem" --instance "$instance" --tuner "$tuner" --budget "$budget" --seed "$seed" \
-              $abandon --threads 2 --quiet --out "$dir" --force > /dev/null
-      rm -f "$dir/trace.csv"  # the summary (best θ) is what a reference needs
-    done ;;
+  reference_runs)  # every kept run made again, into runs/reference-runs-remake first (resumable: an
+                   # interrupted call given again goes on there), then moved over results/reference_runs
+    stage=runs/reference-runs-remake
+    mkdir -p "$stage"
+    for dir in results/reference_runs/*/; do
+      dir="${dir%/}" name="$(basename "$dir")"
+      if [ -f "$dir/summary.json" ]; then  # a single kept run: made again from its own summary
+        [ -f "$stage/$name/summary.json" ] && continue
+        read -r problem instance tuner budget seed < <(python3 -c 'import json,sys; s = json.load(open(sys.argv[1]))
+assert not s.get("tuner_options") and not s["run_key"].get("bounds"), "made with tuner options or bounds"
+print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/summary.json")
+        build/auvtune tune --problem "$problem" --instance "$instance" --tuner "$tuner" --budget "$budget" --seed "$seed" \
+                --threads 2 --quiet --out "$stage/$name" --force > /dev/null
+        rm -f "$stage/$name/trace.csv"  # the summary (best θ) is what a reference needs
+      else  # a suite's kept runs (scripts/suite_reference.sh --keep-runs), the instances it has
+        range="$(find "$dir" -path '*/instance-*' -prune -name 'instance-*' | sed 's/.*instance-//' | sort -n | sed -n '1p;$p' | paste -sd-)"
+        rows="$(mktemp)"
+        bash scripts/suite_reference.sh "$name" --instance "$range" --keep-runs "$stage/$name" --jobs 2 --out "$rows"
+        rm -f "$rows"  # the runs are what this mode makes; suite_<name> turns them into rows
+      fi
+    done
+    rm -rf results/reference_runs.old
+    mv results/reference_runs results/reference_runs.old && mv "$stage" results/reference_runs && rm -rf results/reference_runs.old ;;
   # Reference files are built in a temporary copy and moved over the committed one only when
-  # every step has succeeded. Instances 2.. of every suite: PSO and CRS2 at budget 5000, seed 1,
-  # kept in results/reference_runs/<suite> (scripts/suite_reference.sh --keep-runs: runs already
-  # there are taken, missing ones made — hours of this machine when none are there), each row
-  # naming its run. Instance 1: the paper suite's is the nominal problem of the committed
-  # tournament, and a robust evaluation costs 4 rollouts — their f_ref are the best runs of
-  # those tournaments; any other suite's is PSO and CRS2 at 5000, lowered below.
+  # every step has succeeded. Instances 2.. of paper and robust, and every instance of the
+  # other suites: PSO and CRS2 at budget 5000, seed 1, kept in results/reference_runs/<suite>
+  # (scripts/suite_reference.sh --keep-runs: runs already there are checked and taken, missing
+  # ones made — hours of this machine when none are there), each row naming its run. Instance 1
+  # of paper is the nominal problem of the committed tournament, and a robust evaluation costs 4
+  # rollouts: their instance-1 f_ref are the best runs of those tournaments.
   suite_*)
     name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)" kept="$(mktemp)"
     trap 'rm -f "$tmp" "$kept"' EXIT
-    last="$(build/auvtune problems --suite "$name" --json | python3 -c 'import json,sys; print(min(p["instances"] for p in json.load(sys.stdin)))')"
-    if [ "$last" -ge 2 ]; then
-      bash scripts/suite_reference.sh "$name" --instance "2-$last" --keep-runs "results/reference_runs/$name" --jobs 2 --out "$kept"
-      python3 scripts/reference_from_runs.py "results/reference_runs/$name" --out "$kept"  # the same values, naming the runs
+    listing="$(build/auvtune problems --suite "$name" --json)" || exit 2  # auvtune named the unknown suite
+    last="$(python3 -c 'import json,sys; print(min(p["instances"] for p in json.load(sys.stdin)))' <<< "$listing")"
+    case "$name" in paper|robust) first=2 ;; *) first=1 ;; esac
+    if [ "$last" -ge "$first" ]; then
+      bash scripts/suite_reference.sh "$name" --instance "$first-$last" --keep-runs "results/reference_runs/$name" --jobs 2 \
+          --out "$kept"
+      python3 scripts/reference_from_runs.py "results/reference_runs/$name" --need-tuners 2 --out "$kept"  # naming the runs
     fi
     merge=(); [ -f "$file" ] && merge=(--merge "$file")
     [ -s "$kept" ] && merge=(--merge "$kept" "${merge[@]}")
@@ -76,16 +94,16 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"], "--early-
           # same scenarios — its own (results/suite_NAME), one of another objective evaluated here
           # (--on), the robust set's θ priced here (--any-suite: any θ's value bounds the best), and
           # the kept single runs of results/reference_runs (docs/problems.md lists which decided)
-        bash scripts/suite_reference.sh "$name" --out "$tmp"
         empty="$(mktemp -d)"
-        python3 scripts/reference_from_runs.py "$empty" --merge "$tmp" "${merge[@]}" --out "$tmp"
+        python3 scripts/reference_from_runs.py "$empty" "${merge[@]}" --out "$tmp"
         rmdir "$empty"
         for dir in results/suite_*/ results/reference_runs/*/; do
           [ -d "$dir" ] || continue
           dir="${dir%/}" other="${dir#results/suite_}"
+          other="${other#results/reference_runs/}"
           if [ "$other" = robust ]; then  # a set problem: its θ priced here at the same instance number
             python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --merge "$tmp" --out "$tmp"
-          elif [ "$other" = "$name" ] || [ "$dir" = "results/reference_runs/$name" ]; then
+          elif [ "$other" = "$name" ]; then
             python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
           else
             python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"

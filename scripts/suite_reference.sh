@@ -56,12 +56,15 @@ count="$(python3 -c 'import json,sys; print(min(p["instances"] for p in json.loa
 [ "$last" -le "$count" ] && [ "$first" -ge 1 ] || { echo "suite_reference.sh: --instance '$instance': suite '$suite' has instances 1-$count" >&2; exit 2; }
 IFS=',' read -r -a tuner_list <<< "$tuners"
 known="$("$bin" tune --list-tuners | cut -f1)"
+[ "${#tuner_list[@]}" -ge 1 ] || { echo "suite_reference.sh: --tuners '$tuners': no tuner named" >&2; exit 2; }
 for tuner in "${tuner_list[@]}"; do
   grep -qxF -- "$tuner" <<< "$known" || { echo "suite_reference.sh: --tuners: unknown tuner '$tuner' (auvtune tune --list-tuners)" >&2; exit 2; }
 done
+[ -z "$(printf '%s\n' "${tuner_list[@]}" | sort | uniq -d)" ] || { echo "suite_reference.sh: --tuners '$tuners': a tuner named twice" >&2; exit 2; }
 absolute() { case "$1" in /*) echo "$1" ;; *) echo "$caller/$1" ;; esac; }  # a path as the caller meant it
 [ -z "$out" ] || out="$(absolute "$out")"
 [ -z "$keep" ] || keep="$(absolute "$keep")"
+[ -z "$out" ] || [ -d "$(dirname "$out")" ] || { echo "suite_reference.sh: --out '$out': its directory does not exist" >&2; exit 2; }
 stamp="$(date -u +%Y%m%dT%H%M%SZ)"
 [ -n "$out" ] || { mkdir -p runs; out="runs/suite-reference-$suite-$stamp.csv"; }
 scratch="$(mktemp -d)"
@@ -69,20 +72,42 @@ trap 'rm -rf "$scratch"' EXIT
 runs="${keep:-$scratch/runs}"
 threads=$(( $(nproc) / jobs )); [ "$threads" -ge 1 ] || threads=1
 
-# One run: its summary in $runs/<family>/instance-<k>/<tuner>/, unless a finished one of the
-# same settings is there already.
+for k in $(seq "$first" "$last"); do
+  for id in $families; do
+    for tuner in "${tuner_list[@]}"; do echo "$id $k $tuner"; done
+  done
+done > "$scratch/tasks"
+
+# Runs already kept: taken only if made with these settings (problem, instance, tuner, budget,
+# seed 1, no tuner options or bounds) and if their best θ still gives their best cost on the
+# problem as it is defined now (one rollout each; a changed scenario or model shows here).
+# Anything else is refused before any work starts, and such a run is not overwritten.
+while read -r id k tuner; do
+  summary="$runs/${id#*/}/instance-$k/${tuner//:/_}/summary.json"
+  [ -f "$summary" ] || continue
+  why="$(python3 -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+want = {"problem": sys.argv[2], "instance": int(sys.argv[3]), "tuner": sys.argv[4], "budget": int(sys.argv[5]), "seed": 1}
+diff = [f"{k} {s.get(k)!r} (wanted {v!r})" for k, v in want.items() if s.get(k) != v]
+if s.get("tuner_options"): diff.append("tuner options " + str(s["tuner_options"]))
+if s.get("run_key", {}).get("bounds"): diff.append("bounds " + str(s["run_key"]["bounds"]))
+print("; ".join(diff))' "$summary" "$id" "$k" "$tuner" "$budget")" || { echo "suite_reference.sh: $summary: unreadable" >&2; exit 2; }
+  [ -z "$why" ] || { echo "suite_reference.sh: $summary was made with other settings: $why (use another --keep-runs)" >&2; exit 2; }
+  got="$("$bin" simulate --problem "$id" --instance "$k" --params "$summary" --json | python3 -c 'import json, sys
+j = json.load(sys.stdin); print(repr(j["problem_objective"]["value"] if "problem_objective" in j else j["objective"]))')" \
+    || { echo "suite_reference.sh: $summary: its θ does not simulate on $id instance $k" >&2; exit 2; }
+  cost="$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["best_cost"]))' "$summary")"
+  [ "$got" = "$cost" ] || { echo "suite_reference.sh: $summary: best_cost $cost, but its θ gives $got on $id instance $k now (use another --keep-runs)" >&2; exit 2; }
+done < "$scratch/tasks"
+
+# One run: its summary in $runs/<family>/instance-<k>/<tuner>/, unless it is there already.
 one_run() {
   local id="$1" k="$2" tuner="$3"
   local dir="$runs/${id#*/}/instance-$k/${tuner//:/_}"
-  if [ -f "$dir/summary.json" ] && python3 - "$dir/summary.json" "$id" "$k" "$tuner" "$budget" <<'EOF'
-import json, sys
-s = json.load(open(sys.argv[1]))
-sys.exit(0 if [s.get("problem"), str(s.get("instance")), s.get("tuner"), str(s.get("budget")), s.get("seed")] ==
-         sys.argv[2:6] + [1] else 1)
-EOF
-  then echo "$id instance $k: $tuner kept in $dir" >&2; return 0; fi
+  if [ -f "$dir/summary.json" ]; then echo "$id instance $k: $tuner kept in $dir" >&2; return 0; fi
   local abandon=(); [ "$tuner" = pso ] && abandon=(--early-abandoning)
   mkdir -p "$dir" || return 1
+  # No summary there: at most what an interrupted tune left, which --force replaces.
   "$bin" tune --problem "$id" --instance "$k" --tuner "$tuner" --budget "$budget" --seed 1 "${abandon[@]}" \
       --threads "$threads" --quiet --out "$dir" --force > /dev/null || return 1
   rm -f "$dir/trace.csv"
@@ -91,13 +116,10 @@ EOF
 export -f one_run
 export runs budget threads bin
 
-for k in $(seq "$first" "$last"); do
-  for id in $families; do
-    for tuner in "${tuner_list[@]}"; do echo "$id $k $tuner"; done
-  done
-done > "$scratch/tasks"
-# xargs stops at the first failing run (exit 255 from the child) and reports it.
-xargs -P "$jobs" -L 1 bash -c 'one_run "$@" || exit 255' _ < "$scratch/tasks"
+# A failing run does not stop the others (xargs waits for them, then exits 123), so no tune
+# is left running behind this script and every finished run stays kept; set -e then ends the
+# script here, before any CSV is written.
+xargs -P "$jobs" -L 1 bash -c 'one_run "$@" || exit 1' _ < "$scratch/tasks"
 
 python3 - "$runs" "$scratch/tasks" "$tuners" "$budget" "$status" "$out.tmp.$$" <<'EOF'
 import datetime, json, sys

@@ -331,7 +331,7 @@ namespace {
 // and the committed f_ref of each instance exactly as suites/<S>_reference.csv states it
 // (read here line by line, not through the library's reader).
 TEST(Problems, JsonListsDimensionsBoundsInstancesAndTheCommittedReferenceValues) {
-  for (const std::string suite : {"paper", "realistic", "robust"}) {
+  for (const std::string suite : {"paper", "realistic", "realistic_effort", "robust"}) {
     const auvtune::testing::CliRun r = auvtune::testing::run("problems --suite " + suite + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto all = nlohmann::json::parse(r.output);
@@ -341,6 +341,7 @@ TEST(Problems, JsonListsDimensionsBoundsInstancesAndTheCommittedReferenceValues)
     std::string line;
     std::getline(in, line);  // header: problem,instance,overrides,f_ref,tuner,budget,seed,date,status
     while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;  // a comment line (allowed in the file)
       std::vector<std::string> cells;
       std::stringstream ss(line);
       for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
@@ -364,6 +365,21 @@ TEST(Problems, JsonListsDimensionsBoundsInstancesAndTheCommittedReferenceValues)
       }
     }
     EXPECT_EQ(listed, csv.size()) << suite << ": every row of the file is listed once";
+    // The text listing counts them per problem.
+    const auvtune::testing::CliRun text = auvtune::testing::run("problems --suite " + suite);
+    ASSERT_EQ(text.exit_code, 0) << text.output;
+    for (const auto& p : all) {
+      const std::string id = p["id"];
+      int n = 0;
+      for (const auto& [key, value] : csv) n += key.first == id ? 1 : 0;
+      const std::size_t at = text.output.find("  " + id + "  ");
+      ASSERT_NE(at, std::string::npos) << text.output;
+      const std::string row = text.output.substr(at, text.output.find('\n', at) - at);
+      EXPECT_NE(row.find("f_ref for " + std::to_string(n) + " of " + std::to_string(p["instances"].get<int>()) +
+                         " instances"),
+                std::string::npos)
+          << row;
+    }
   }
   const auvtune::testing::CliRun bad = auvtune::testing::run("problems --suite no_such_suite --json");
   EXPECT_EQ(bad.exit_code, 2);

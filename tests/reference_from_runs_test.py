@@ -81,6 +81,24 @@ with tempfile.TemporaryDirectory() as d:
     p = run(empty, "--out", out)
     check(p.returncode == 2 and "no usable runs" in p.stderr, f"nothing to do: exit {p.returncode}: {p.stderr}")
 
+    # A tie keeps the better-documented row, in either order: final over provisional, then a
+    # row naming a run over one that does not.
+    prov = os.path.join(d, "prov.csv")
+    fin = os.path.join(d, "fin.csv")
+    with open(prov, "w") as f:
+        f.write("problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n"
+                "paper/smc,9,,2.5,pso (best run of results/x: 1 tuner(s)),5000,1,2000-01-01,provisional\n"
+                "paper/smc,10,,2.5,pso (pso alone),5000,1,2000-01-01,final\n")
+    with open(fin, "w") as f:
+        f.write("problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n"
+                "paper/smc,9,,2.5,pso (best of pso and crs2),5000,1,2000-01-01,final\n"
+                "paper/smc,10,,2.5,pso (best run of results/y: 2 tuner(s)),5000,1,2000-01-01,final\n")
+    for files in ((prov, fin), (fin, prov)):
+        p = run(empty, "--merge", files[0], "--merge", files[1], "--out", out)
+        got = {r["instance"]: (r["status"], r["tuner"]) for r in rows(out)} if p.returncode == 0 else {}
+        check(got.get("9") == ("final", "pso (best of pso and crs2)") and
+              got.get("10") == ("final", "pso (best run of results/y: 2 tuner(s))"), f"tie, order {files}: {got} {p.stderr}")
+
     # --need-tuners K: a pair whose runs come from fewer than K tuners is provisional.
     one = os.path.join(d, "one", "run")
     shutil.copytree(os.path.join(source, "realistic_effort_sta_crs2_seed1"), one)

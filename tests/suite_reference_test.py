@@ -3,7 +3,9 @@
 search and BOBYQA): each row's f_ref is the lower of its two kept runs, and each kept run's
 best θ re-simulated on its (problem, instance) gives its best_cost bit for bit; the rows do
 not depend on --jobs; a call given the same --keep-runs takes the runs it finds and makes
-only the missing one, with the same rows; bad input exits 2 and writes no file.
+only the missing one, with the same rows; a kept run of other settings or whose θ no longer
+gives its cost is refused (exit 2) and left alone; a failing tune gives a non-zero exit, no
+CSV, and the other runs kept; bad input exits 2 and writes no file.
 
     suite_reference_test.py AUVTUNE_BINARY SOURCE_DIR"""
 import csv
@@ -69,9 +71,44 @@ with tempfile.TemporaryDirectory() as d:
     check(p.stderr.count(" kept in ") == 7 and p.stderr.count(" done (") == 1,
           f"resumed call should take 7 runs and make 1:\n{p.stderr}")
 
-    for bad, says in ((["--tuners", "pso,no_such_tuner"], "no_such_tuner"), (["--instance", "16"], "instances 1-15"),
-                      (["--jobs", "0"], "--jobs"), (["--budget", "-3"], "--budget")):
-        p = subprocess.run(["bash", script, "paper", *bad, "--out", "bad.csv"], capture_output=True, text=True, env=env,
+    # A kept run made with other settings, or whose θ no longer gives its cost, is refused
+    # before any work (exit 2, naming it) and left as it is.
+    before = open(os.path.join(d, "kept", "smc", "instance-2", "random_search", "summary.json")).read()
+    p = run("--budget", "21", "--keep-runs", "kept", "--out", "e.csv", cwd=d)  # the later --budget wins
+    check(p.returncode == 2 and "other settings" in p.stderr and "budget" in p.stderr, f"budget 21: {p.returncode} {p.stderr}")
+    check(open(os.path.join(d, "kept", "smc", "instance-2", "random_search", "summary.json")).read() == before,
+          "a refused kept run was changed")
+    tampered = os.path.join(d, "kept", "sta", "instance-2", "nlopt_LN_BOBYQA", "summary.json")
+    with open(tampered) as f:
+        s = json.load(f)
+    s["best_cost"] *= 0.5
+    with open(tampered, "w") as f:
+        json.dump(s, f)
+    p = run("--keep-runs", "kept", "--out", "e.csv", cwd=d)
+    check(p.returncode == 2 and "its θ gives" in p.stderr and "sta/instance-2" in p.stderr, f"tampered: {p.returncode} {p.stderr}")
+    check(not os.path.exists(os.path.join(d, "e.csv")), "a refused call wrote its CSV")
+
+    # A tune that fails (a wrapper around the binary fails for PID): non-zero exit, no CSV, the
+    # other runs finished and kept.
+    wrapper = os.path.join(d, "failing_auvtune")
+    with open(wrapper, "w") as f:
+        f.write(f'#!/bin/sh\ncase "$*" in *"tune --problem paper/pid"*) echo "made to fail" >&2; exit 3 ;; esac\n'
+                f'exec {binary} "$@"\n')
+    os.chmod(wrapper, 0o755)
+    p = subprocess.run(["bash", script, "paper", "--instance", "3", "--budget", "20", "--tuners", "random_search",
+                        "--keep-runs", "kept3", "--jobs", "2", "--out", "f.csv"], capture_output=True, text=True,
+                       env=dict(env, AUVTUNE=wrapper), cwd=d)
+    check(p.returncode != 0 and not os.path.exists(os.path.join(d, "f.csv")), f"failing tune: {p.returncode} {p.stderr}")
+    made = sorted(x for x in os.listdir(os.path.join(d, "kept3")) if os.path.exists(
+        os.path.join(d, "kept3", x, "instance-3", "random_search", "summary.json")))
+    check(made == ["fsmc", "smc", "sta"], f"failing tune: kept {made}")
+
+    small = ["--budget", "20", "--tuners", "random_search"]
+    for bad, says in ((["--tuners", "random_search,no_such_tuner"], "no_such_tuner"), (small + ["--instance", "16"], "instances 1-15"),
+                      (small + ["--jobs", "0"], "--jobs"), (["--tuners", "random_search", "--budget", "-3"], "--budget"),
+                      (small + ["--tuners", "random_search,random_search"], "twice"),
+                      (small + ["--out", "no/such/dir/x.csv"], "does not exist")):
+        p = subprocess.run(["bash", script, "paper", "--out", "bad.csv", *bad], capture_output=True, text=True, env=env,
                            cwd=d)
         check(p.returncode == 2 and says in p.stderr, f"{bad}: exit {p.returncode}: {p.stderr}")
         check(not os.path.exists(os.path.join(d, "bad.csv")), f"{bad}: wrote a file")
