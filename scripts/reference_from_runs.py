@@ -24,8 +24,8 @@ With --need-tuners K, a (problem, instance) whose runs come from fewer than K tu
 written with status provisional (PSO's run kept, CRS2's not made yet).
 
 With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
-the best so far (on a tie, the row of FILE replaces it only if it is better documented: a
-final row over a provisional one, then one that names a run over one that does not); rows of FILE for pairs
+the best so far (on a tie, the row of FILE replaces it unless it is less documented: a final
+row beats a provisional one, then one that names a run beats one that does not); rows of FILE for pairs
 nothing else covers, and rows with overrides, are kept as they are. RESULTS may be an empty
 directory, to merge reference files alone.
 
@@ -223,7 +223,7 @@ def main():
             fail(f"{where}: a comma or semicolon in '{text}'")
         status = "provisional" if len(tuners[key]) < a.need_tuners else a.status
         rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, status]
-    def rank(status, how):  # on a tie the better-documented row stays: final over provisional, then naming a run
+    def rank(status, how):  # on a tie the better-documented row wins: final over provisional, then naming a run
         return (status == "final", "results/" in how)
 
     kept = []  # rows with overrides: passed through
@@ -244,7 +244,7 @@ def main():
             except ValueError as e:
                 fail(f"{merge}: row {n}: {e}")
             if key not in rows or value < float(rows[key][3]) or (value == float(rows[key][3]) and
-                                                                   rank(r["status"], r["tuner"]) > rank(rows[key][8], rows[key][4])):
+                                                                   rank(r["status"], r["tuner"]) >= rank(rows[key][8], rows[key][4])):
                 rows[key] = [r[h] for h in HEADER]
 
     def order(k):

@@ -86,7 +86,7 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/su
       python3 scripts/reference_from_runs.py "results/reference_runs/$name" --need-tuners 2 --out "$kept"  # naming the runs
     fi
     merge=(); [ -f "$file" ] && merge=(--merge "$file")
-    [ -s "$kept" ] && merge=(--merge "$kept" "${merge[@]}")
+    [ -s "$kept" ] && merge+=(--merge "$kept")  # after the committed rows: on a tie the runs made now win
     case "$name" in
       paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp" ;;
       robust) python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --out "$tmp" ;;
