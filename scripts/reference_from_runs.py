@@ -20,8 +20,15 @@ they are taken too, each θ evaluated on SUITE/<family> at the run's instance nu
 θ's value is an upper bound of a problem's best, wherever it was tuned (the robust
 tournament's θ priced on realistic instance 1).
 
-With --need-tuners K, a (problem, instance) whose runs come from fewer than K tuners is
-written with status provisional (PSO's run kept, CRS2's not made yet).
+With --all-instances, each (problem, instance)'s best θ so found is also evaluated on every
+other instance of that problem: a θ tuned on one instance bounds the best of every other one,
+and a tuner that missed a good basin on instance k is then corrected by one that found it on
+instance j (paper PID: one θ found on instance 3 scores 0.33 on instance 2, whose own PSO and
+CRS2 runs stopped at 1.59). Such a row says which instance its θ came from.
+
+With --need-tuners K, a (problem, instance) whose own runs (made on it, not priced from
+another instance) come from fewer than K tuners is written with status provisional (PSO's run
+kept, CRS2's not made yet).
 
 With --merge FILE (repeatable: files in turn), a row of FILE is kept where it is not above
 the best so far (on a tie, the row of FILE replaces it unless it is less documented: a final
@@ -82,6 +89,17 @@ def family_of(problem, where):
 
 
 @functools.lru_cache(maxsize=None)
+def instances_of(suite):
+    """The number of instances of `suite` (its suites/<suite>.toml)."""
+    import tomllib
+    path = os.path.join("suites", suite + ".toml")
+    if not os.path.exists(path):
+        fail(f"unknown suite '{suite}' (no {path})")
+    with open(path, "rb") as f:
+        return int(tomllib.load(f).get("instances", 1))
+
+
+@functools.lru_cache(maxsize=None)
 def base_of(suite):
     """The suite whose instances are `suite`'s scenarios (its `base`, else itself); None for a set."""
     import tomllib  # Python >= 3.11 (Debian 12); only --on needs it
@@ -125,7 +143,8 @@ def tournament_overrides(root, top):
 
 def collect(a):
     best = {}  # (problem, instance) -> (cost, summary, directory, evaluated)
-    tuners, seeds = {}, {}
+    tuners, seeds = {}, {}  # of the runs whose θ was priced on a key
+    own = {}  # key -> tuners of the runs made on that key itself (for --need-tuners)
     for root, dirs, files in os.walk(a.results):
         dirs[:] = sorted(d for d in dirs if not d.startswith("."))  # no staged/replaced leftovers; fixed order
         if "summary.json" not in files:
@@ -157,11 +176,23 @@ def collect(a):
             key = (a.on + "/" + key[0].split("/")[1], key[1])
             cost = evaluate(key, os.path.join(root, "summary.json"))
             evaluated = True
+        own.setdefault(key, set()).add(field(s, "tuner", where))
         tuners.setdefault(key, set()).add(field(s, "tuner", where))
         seeds.setdefault(key, set()).add(int(field(s, "seed", where)))
         if key not in best or cost < best[key][0]:
             best[key] = (float(cost), s, where, evaluated)
-    return best, tuners, seeds
+    if a.all_instances:  # each pair's best θ on every other instance of its problem
+        for key, (cost, s, where, evaluated) in sorted(best.items()):
+            for k in range(1, instances_of(key[0].split("/")[0]) + 1):
+                if k == key[1] or (s.get("instance", 1) == k and s.get("problem") == key[0]):
+                    continue
+                target = (key[0], k)
+                value = evaluate(target, os.path.join(where, "summary.json"))
+                tuners.setdefault(target, set()).add(s["tuner"])
+                seeds.setdefault(target, set()).add(int(s["seed"]))
+                if target not in best or value < best[target][0]:
+                    best[target] = (float(value), s, where, True)
+    return best, tuners, seeds, own
 
 
 def main():
@@ -178,7 +209,10 @@ def main():
                     help="an existing reference file whose rows are kept where not above (repeatable)")
     ap.add_argument("--status", default="final", choices=["final", "provisional"])
     ap.add_argument("--need-tuners", type=int, default=0, metavar="K",
-                    help="a (problem, instance) whose runs come from fewer than K tuners gets status provisional")
+                    help="a (problem, instance) whose own runs come from fewer than K tuners gets status provisional")
+    ap.add_argument("--all-instances", action="store_true",
+                    help="evaluate each (problem, instance)'s best theta on every other instance of the problem "
+                         "too: a theta tuned on one instance bounds the best of the others")
     ap.add_argument("--out")
     a = ap.parse_args()
     if a.skip_mismatched and not a.on:
@@ -202,7 +236,7 @@ def main():
     if a.out and not os.path.isdir(os.path.dirname(a.out)):
         fail(f"--out '{a.out}': its directory does not exist")
 
-    best, tuners, seeds = collect(a)
+    best, tuners, seeds, own = collect(a)
     if not best and not a.merge:
         fail(f"no usable runs (summary.json) under '{a.results}'" + (" (all on other scenarios)" if a.on else ""))
 
@@ -217,11 +251,14 @@ def main():
         seeds_text = f"seed {min(seeds[key])}" if len(seeds[key]) == 1 else f"seeds {min(seeds[key])}-{max(seeds[key])}"
         what = f"{len(tuners[key])} tuner(s) with {seeds_text} at budget {s['budget']}"
         text = f"{s['tuner']} (best run of {where}: {what})"
-        if evaluated and s.get("problem") != key[0]:
+        if evaluated and s.get("instance", 1) != key[1]:
+            text = (f"{s['tuner']} on {s.get('problem', key[0])} instance {s.get('instance', 1)} (its best theta evaluated "
+                    f"here - the lowest of {where}: {what})")
+        elif evaluated and s.get("problem") != key[0]:
             text = f"{s['tuner']} on {s['problem']} (its best theta evaluated here - the lowest of {where}: {what})"
         if "," in text or ";" in text:
             fail(f"{where}: a comma or semicolon in '{text}'")
-        status = "provisional" if len(tuners[key]) < a.need_tuners else a.status
+        status = "provisional" if len(own.get(key, ())) < a.need_tuners else a.status
         rows[key] = [key[0], str(key[1]), "", repr(cost), text, str(s["budget"]), str(s["seed"]), today, status]
     def rank(status, how):  # on a tie the better-documented row wins: final over provisional, then naming a run
         return (status == "final", "results/" in how)

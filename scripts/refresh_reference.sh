@@ -73,7 +73,8 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/su
   # (scripts/suite_reference.sh --keep-runs: runs already there are checked and taken, missing
   # ones made — hours of this machine when none are there), each row naming its run. Instance 1
   # of paper is the nominal problem of the committed tournament, and a robust evaluation costs 4
-  # rollouts: their instance-1 f_ref are the best runs of those tournaments.
+  # rollouts: their instance-1 f_ref are the best runs of those tournaments. Every pair's best θ
+  # is also priced on the problem's other instances (--all-instances), where it may be lower.
   suite_*)
     name="${1#suite_}" file="suites/${1#suite_}_reference.csv" tmp="$(mktemp)" kept="$(mktemp)"
     trap 'rm -f "$tmp" "$kept"' EXIT
@@ -83,13 +84,13 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/su
     if [ "$last" -ge "$first" ]; then
       bash scripts/suite_reference.sh "$name" --instance "$first-$last" --keep-runs "results/reference_runs/$name" --jobs 2 \
           --out "$kept"
-      python3 scripts/reference_from_runs.py "results/reference_runs/$name" --need-tuners 2 --out "$kept"  # naming the runs
+      python3 scripts/reference_from_runs.py "results/reference_runs/$name" --all-instances --need-tuners 2 --out "$kept"
     fi
     merge=(); [ -f "$file" ] && merge=(--merge "$file")
     [ -s "$kept" ] && merge+=(--merge "$kept")  # after the committed rows: on a tie the runs made now win
     case "$name" in
-      paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper "${merge[@]}" --out "$tmp" ;;
-      robust) python3 scripts/reference_from_runs.py results/suite_robust "${merge[@]}" --out "$tmp" ;;
+      paper) python3 scripts/reference_from_runs.py results/compare --plain-as paper --all-instances "${merge[@]}" --out "$tmp" ;;
+      robust) python3 scripts/reference_from_runs.py results/suite_robust --all-instances "${merge[@]}" --out "$tmp" ;;
       *)  # then lowered to a better θ known from a committed tournament or reference run on the
           # same scenarios — its own (results/suite_NAME), one of another objective evaluated here
           # (--on), the robust set's θ priced here (--any-suite: any θ's value bounds the best), and
@@ -102,11 +103,11 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/su
           dir="${dir%/}" other="${dir#results/suite_}"
           other="${other#results/reference_runs/}"
           if [ "$other" = robust ]; then  # a set problem: its θ priced here at the same instance number
-            python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --merge "$tmp" --out "$tmp"
+            python3 scripts/reference_from_runs.py "$dir" --on "$name" --any-suite --all-instances --merge "$tmp" --out "$tmp"
           elif [ "$other" = "$name" ]; then
-            python3 scripts/reference_from_runs.py "$dir" --merge "$tmp" --out "$tmp"
+            python3 scripts/reference_from_runs.py "$dir" --all-instances --merge "$tmp" --out "$tmp"
           else
-            python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --merge "$tmp" --out "$tmp"
+            python3 scripts/reference_from_runs.py "$dir" --on "$name" --skip-mismatched --all-instances --merge "$tmp" --out "$tmp"
           fi
         done ;;
     esac

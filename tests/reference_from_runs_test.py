@@ -99,6 +99,25 @@ with tempfile.TemporaryDirectory() as d:
         check(got.get("9") == ("final", "pso (best of pso and crs2)") and
               got.get("10") == ("final", "pso (best run of results/y: 2 tuner(s))"), f"tie, order {files}: {got} {p.stderr}")
 
+    # --all-instances: the best θ of a pair priced on every other instance of its problem;
+    # each row's value is what `simulate` gives that θ there, and says where θ came from.
+    src = os.path.join(root, "results", "reference_runs", "paper", "pid", "instance-14", "nlopt_GN_CRS2_LM")
+    check(os.path.isdir(src), f"{src}: the kept run this case uses is missing")
+    if os.path.isdir(src):
+        shutil.copytree(src, os.path.join(d, "across", "run"))
+        p = run(os.path.join(d, "across"), "--all-instances", "--out", out)
+        got = {int(r["instance"]): r for r in rows(out)} if p.returncode == 0 else {}
+        check(sorted(got) == list(range(1, 16)), f"--all-instances: exit {p.returncode} {p.stderr} {sorted(got)}")
+        for k in (2, 9):
+            sim = subprocess.run([binary, "simulate", "--problem", "paper/pid", "--instance", str(k), "--params",
+                                  os.path.join(src, "summary.json"), "--json"], capture_output=True, text=True)
+            want = json.loads(sim.stdout)["objective"] if sim.returncode == 0 else None
+            row = got.get(k, {})
+            check(row.get("f_ref") == repr(want) and "on paper/pid instance 14" in row.get("tuner", ""),
+                  f"--all-instances, instance {k}: {row} against simulate's {want!r}")
+        with open(os.path.join(src, "summary.json")) as f:
+            check(got.get(14, {}).get("f_ref") == repr(json.load(f)["best_cost"]), f"--all-instances, own instance: {got.get(14)}")
+
     # --need-tuners K: a pair whose runs come from fewer than K tuners is provisional.
     one = os.path.join(d, "one", "run")
     shutil.copytree(os.path.join(source, "realistic_effort_sta_crs2_seed1"), one)
