@@ -267,6 +267,9 @@ if(AUVTUNE_BUILD_TESTS)
   # scripts/suite_reference.sh: f_ref rows are the lower kept run, which re-simulates; resumable, bad input exit 2.
   add_test(NAME suite_reference COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/suite_reference_test.py
                                         $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})
+  # scripts/reference_plot.py: the plotted table is the reference files' rows; bad input exit 2.
+  add_test(NAME reference_plot COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/reference_plot_test.py
+                                       ${PROJECT_SOURCE_DIR})
   # scripts/transfer_table.py: each tournament's best run re-simulated gives its recorded cost; bad input exit 2.
   add_test(NAME transfer_table COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/transfer_table_test.py
                                        $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})

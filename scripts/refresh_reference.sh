@@ -20,6 +20,7 @@
 #   scripts/refresh_reference.sh tournament_robust     # compare --suite robust (5 seeds, budget 2000) → results/suite_robust
 #   scripts/refresh_reference.sh report_realistic      # its reports rebuilt from the runs (--report-only), e.g. after a new f_ref
 #   scripts/refresh_reference.sh transfer       # scripts/transfer_table.py → results/suite_robust/transfer.csv
+#   scripts/refresh_reference.sh reference_plot # scripts/reference_plot.py → results/reference_values (f_ref per instance)
 #   scripts/refresh_reference.sh report_robust
 #
 # Each replaces what that command wrote there (--force) with the settings the committed
@@ -42,6 +43,10 @@ case "${1:-}" in
   report_realistic|report_robust)
     build/auvtune compare --suite "${1#report_}" --instance 1 --seeds 5 --budget 2000 \
             --out "results/suite_${1#report_}" --report-only ;;
+  reference_plot)  # the committed f_ref per instance, as a figure and its table
+    rm -rf results/reference_values.new
+    python3 scripts/reference_plot.py paper realistic realistic_effort robust --out results/reference_values.new
+    rm -rf results/reference_values && mv results/reference_values.new results/reference_values ;;
   transfer)  # every suite tournament's best θ per family priced on the others (README, robust verdict)
     python3 scripts/transfer_table.py results/suite_realistic results/suite_robust --out results/suite_robust/transfer.csv ;;
   reference_runs)  # every kept run made again, into runs/reference-runs-remake first (resumable: an
