@@ -39,7 +39,7 @@ with tempfile.TemporaryDirectory() as d:
     check(p.returncode == 0, f"paper: exit {p.returncode}: {p.stderr}")
     if p.returncode == 0:
         made = rows(out)
-        committed = [r for r in rows(os.path.join(root, "suites", "paper_reference.csv")) if "results/compare/" in r["tuner"]]
+        committed = [r for r in rows(os.path.join(root, "suites", "paper_reference.csv")) if "results/compare/" in r["tuner"] and r["instance"] == "1"]
         strip = lambda rs: [{k: v for k, v in r.items() if k != "date"} for r in rs]
         check(strip(made) == strip(committed), f"paper rows differ from the committed ones:\n{made}\n{committed}")
 
