@@ -89,25 +89,24 @@ def family_of(problem, where):
 
 
 @functools.lru_cache(maxsize=None)
-def instances_of(suite):
-    """The number of instances of `suite` (its suites/<suite>.toml)."""
-    import tomllib
+def suite_file(suite):
+    """suites/<suite>.toml, parsed."""
+    import tomllib  # Python >= 3.11 (Debian 12); only --on and --all-instances need it
     path = os.path.join("suites", suite + ".toml")
     if not os.path.exists(path):
         fail(f"unknown suite '{suite}' (no {path})")
     with open(path, "rb") as f:
-        return int(tomllib.load(f).get("instances", 1))
+        return tomllib.load(f)
 
 
-@functools.lru_cache(maxsize=None)
+def instances_of(suite):
+    """The number of instances of `suite`."""
+    return int(suite_file(suite).get("instances", 1))
+
+
 def base_of(suite):
     """The suite whose instances are `suite`'s scenarios (its `base`, else itself); None for a set."""
-    import tomllib  # Python >= 3.11 (Debian 12); only --on needs it
-    path = os.path.join("suites", suite + ".toml")
-    if not os.path.exists(path):
-        fail(f"unknown suite '{suite}' (no {path})")
-    with open(path, "rb") as f:
-        t = tomllib.load(f)
+    t = suite_file(suite)
     if "objective" in t and t["objective"].get("set_size", 0) > 0:
         return None  # a set problem: its instance k is a mean over other instances
     return t.get("base", suite)
