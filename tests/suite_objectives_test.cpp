@@ -152,9 +152,15 @@ TEST(SuiteObjectives, ReferenceValuesAreFoundForTheRealisticSuite) {
   const std::optional<ReferenceValue> v = find_reference_value("realistic/smc", 1);
   ASSERT_TRUE(v.has_value());
   EXPECT_GT(v->f_ref, 0.0);
-  EXPECT_FALSE(find_reference_value("paper/pid", 15).has_value());  // no row: the flagged fallback
-  const std::optional<ReferenceValue> provisional = find_reference_value("paper/smc", 15);
+  // Another file (`compare --reference`): its rows only; a pair it lacks has none (the
+  // flagged fallback), and a provisional row says so.
+  const std::filesystem::path file = scratch("one_row_reference.csv");
+  std::ofstream(file) << "problem,instance,overrides,f_ref,tuner,budget,seed,date,status\n"
+                         "paper/smc,15,,2.5,pso (made up),5000,1,2000-01-01,provisional\n";
+  EXPECT_FALSE(find_reference_value("paper/pid", 15, "", file.string()).has_value());
+  const std::optional<ReferenceValue> provisional = find_reference_value("paper/smc", 15, "", file.string());
   ASSERT_TRUE(provisional.has_value());
+  EXPECT_EQ(provisional->f_ref, 2.5);
   EXPECT_TRUE(provisional->provisional);
 }
 
