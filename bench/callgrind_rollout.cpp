@@ -35,7 +35,8 @@ extern "C" __attribute__((noinline)) void callgrind_workload() {
     t[3] += 0.5 * m;  // k_x = 5, 5.5, ..., 8.5
     population.push_back(t);
   }
-  const std::vector<Indices<double>> batch = simulate_batch(parse_family("smc"), s, population, 1, IndexScope::kSamples);
+  const std::vector<Indices<double>> batch = simulate_batch(parse_family("smc"), s, population, 1, IndexScope::kSamples,
+                                                               nullptr, kBatchLanes);  // valgrind has no AVX-512
   g_sink = scalar.objective;
   for (const Indices<double>& r : batch) g_sink += r.objective;
 }

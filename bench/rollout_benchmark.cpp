@@ -7,11 +7,13 @@
 //   BM_RolloutStraightforward/<ctrl> bench/straightforward_rollout.hpp: the baseline, the
 //                                  same rollout written plainly (std::array, libm sin/cos,
 //                                  only ITAE); its objective agrees with simulate()'s to 1e-9
-//   BM_BatchChunk/<ctrl>/lanes:N   one chunk of N lockstep rollouts, 40 s (lane-width study)
+//   BM_BatchChunk/<ctrl>/lanes:N   one chunk of N lockstep rollouts, 40 s (lane-width study;
+//                                  lanes:16 is the AVX-512 path, skipped on other CPUs)
 //   BM_Population/<ctrl>/threads:T 64 rollouts of a 10 s horizon per iteration through
 //                                  AuvObjective::evaluate_batch (lanes + OpenMP), real time
 //   BM_PopulationScalarLoop/...    the same population through the scalar OpenMP loop
 //                                  (tuners::Objective::evaluate_batch: the "before")
+//   BM_PopulationLanes/smc/lanes:W the SMC population, 1 thread, widest chunk W = 4 or 16
 //
 // The population benchmarks use a 10 s horizon (10 000 steps) to keep the run short;
 // per-step throughput (items/s) is what scripts/bench_summary.py compares across horizons.
@@ -138,6 +140,30 @@ BENCHMARK_TEMPLATE(BM_BatchChunk, Smc, 8)->Name("BM_BatchChunk/smc/lanes:8")->Un
 BENCHMARK_TEMPLATE(BM_BatchChunk, SuperTwisting, 4)->Name("BM_BatchChunk/sta/lanes:4")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_BatchChunk, SuperTwisting, 8)->Name("BM_BatchChunk/sta/lanes:8")->Unit(benchmark::kMillisecond);
 
+#if AUVTUNE_WIDE_LANES
+// The AVX-512 path: one chunk of 16 lanes (two zmm registers per value), sample scope.
+template <template <typename> class C>
+void BM_BatchChunkWide(benchmark::State& state) {
+  if (!wide_lanes_supported()) {
+    state.SkipWithError("this CPU has no AVX-512");
+    return;
+  }
+  const Scenario s;  // 40 s
+  const Eigen::VectorXd theta = theta_of(family_of<C>());
+  const double* thetas[kWideBatchLanes];
+  for (int l = 0; l < kWideBatchLanes; ++l) thetas[l] = theta.data();
+  Indices<double> out[kWideBatchLanes];
+  for (auto _ : state) {
+    rollout_lanes_wide<C>(s, thetas, kWideBatchLanes, out);
+    benchmark::DoNotOptimize(out[0].objective);
+  }
+  set_rates(state, static_cast<double>(state.iterations()) * kWideBatchLanes, s.steps());
+}
+BENCHMARK_TEMPLATE(BM_BatchChunkWide, Smc)->Name("BM_BatchChunk/smc/lanes:16")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BatchChunkWide, SuperTwisting)->Name("BM_BatchChunk/sta/lanes:16")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BatchChunkWide, Fsmc)->Name("BM_BatchChunk/fsmc/lanes:16")->Unit(benchmark::kMillisecond);
+#endif
+
 constexpr int kPopulation = 64;
 constexpr double kPopulationHorizonS = 10.0;
 
@@ -165,6 +191,27 @@ BENCHMARK_CAPTURE(BM_Population, pid, parse_family("pid"), true)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Population, smc_scalar_loop, parse_family("smc"), false)
     ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The same SMC population on one thread through simulate_batch with a given widest chunk:
+// 4 lanes (every x86-64-v3 CPU) against 16 (AVX-512), side by side in one run.
+void BM_PopulationLanes(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  if (width == kWideBatchLanes && !wide_lanes_supported()) {
+    state.SkipWithError("this CPU has no AVX-512");
+    return;
+  }
+  Scenario s;
+  s.horizon_s = kPopulationHorizonS;
+  const std::vector<Eigen::VectorXd> pop = population(parse_family("smc"), s, kPopulation);
+  for (auto _ : state) {
+    const std::vector<Indices<double>> r =
+        simulate_batch(parse_family("smc"), s, pop, 1, IndexScope::kSamples, nullptr, width);
+    benchmark::DoNotOptimize(r.data());
+  }
+  set_rates(state, static_cast<double>(state.iterations()) * kPopulation, s.steps());
+}
+BENCHMARK(BM_PopulationLanes)->Name("BM_PopulationLanes/smc")->ArgName("lanes")->Arg(kBatchLanes)
+    ->Arg(kWideBatchLanes)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <csignal>
 
+#include "closed_loop/batch_rollout.hpp"
 #include "closed_loop/scenario_file.hpp"
 #include "problems/problem.hpp"
 
@@ -51,7 +52,9 @@ int run_cli(int argc, char** argv) {
   // name like any other write error, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"auvtune: benchmark controller tuners on the AUV FSMC paper's closed loop"};
-  app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION);
+  // The version, and which batched-rollout path this CPU takes (the same bits either way).
+  app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION + " (batched rollout: " +
+                                        (wide_lanes_supported() ? "AVX-512, 16 lanes" : "AVX2, 4 lanes") + ")");
   app.require_subcommand(1);
   add_simulate_command(app);
   add_tune_command(app);

@@ -35,6 +35,29 @@ namespace auvtune {
 // (BM_BatchChunk/{4,8}): see the comment in closed_loop/batch_rollout.cpp.
 inline constexpr int kBatchLanes = 4;
 
+// The wide path: 16 lanes as two 512-bit registers per value, in functions compiled for
+// AVX-512 (AUVTUNE_WIDE_TARGET) and taken at run time only on a CPU that has it
+// (wide_lanes_supported()). Two independent vectors per value give the out-of-order core
+// two dependent chains to overlap; one 512-bit vector (8 lanes) or 32 lanes did not pay
+// (bench/rollout_benchmark.cpp BM_BatchChunk). Same IEEE operations, no FMA (the target
+// adds AVX-512 instructions, -ffp-contract=off still holds), so the same bits.
+inline constexpr int kWideBatchLanes = 16;
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(AUVTUNE_NO_WIDE_LANES)
+#define AUVTUNE_WIDE_LANES 1
+#define AUVTUNE_WIDE_TARGET __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx512cd")))
+#else
+#define AUVTUNE_WIDE_LANES 0
+#define AUVTUNE_WIDE_TARGET
+#endif
+
+// Whether this build has the wide path and this CPU (and OS) can run it.
+bool wide_lanes_supported();
+// The widest chunk simulate_batch uses by default: kWideBatchLanes where supported, else
+// kBatchLanes. The environment variable AUVTUNE_LANES=4 keeps the 4-lane path (for A/B
+// measurements on one machine); AUVTUNE_LANES=16 on a CPU without AVX-512, or any other
+// value, is an std::invalid_argument naming it.
+int batch_lane_width();
+
 namespace batch_detail {
 
 template <int N>
@@ -156,8 +179,31 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
   rollout_lanes_with<N, Controller, false, false>(scenario, theta, lanes_used, out, a);
 }
 
+#if AUVTUNE_WIDE_LANES
+// rollout_lanes_with on kWideBatchLanes lanes, compiled for AVX-512: call only where
+// wide_lanes_supported(). flatten inlines the whole kernel here, so all of it is AVX-512
+// code and nothing else is (no template shared with other callers is compiled for it).
+template <template <typename> class Controller, bool kExtras>
+AUVTUNE_WIDE_TARGET AUVTUNE_FLATTEN void rollout_wide_with(const Scenario& scenario, const double* const* theta,
+                                                           int lanes_used, Indices<double>* out,
+                                                           const LaneInputs& inputs) {
+  rollout_lanes_with<kWideBatchLanes, Controller, kExtras, false>(scenario, theta, lanes_used, out, inputs);
+}
+
+// The wide path serves the sample scope only (what tuning asks for); simulate_batch runs
+// kStages on 4 lanes.
+template <template <typename> class Controller>
+void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
+                        const LaneInputs& inputs = {}) {
+  if (uses_loop_extras(scenario)) return rollout_wide_with<Controller, true>(scenario, theta, lanes_used, out, inputs);
+  rollout_wide_with<Controller, false>(scenario, theta, lanes_used, out, inputs);
+}
+#endif
+
 // Rollouts of a whole population for one controller family, bit-identical per member to
-// simulate(family, scenario, population[i]). Full chunks of kBatchLanes lanes, the tail in
+// simulate(family, scenario, population[i]). Full chunks of `lane_width` lanes (0: the
+// default, batch_lane_width(); else kBatchLanes or, where supported, kWideBatchLanes —
+// anything else is an std::invalid_argument), then full chunks of kBatchLanes, the tail in
 // the narrowest chunk (4, 2 lanes, or the scalar rollout) that holds it; chunks are
 // spread over `threads` OpenMP threads (≤ 0: 1). Each member's result depends on its θ
 // only, so it does not depend on `threads` or on the population's size or order.
@@ -172,7 +218,8 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population,
                                             int threads, IndexScope scope = IndexScope::kStages,
-                                            const std::vector<double>* abandon_above = nullptr);
+                                            const std::vector<double>* abandon_above = nullptr,
+                                            int lane_width = 0);
 
 // Whether simulate_batch runs `family` across SIMD lanes (otherwise it falls back to one
 // scalar simulate() per member, still over `threads` threads, with the same results).

@@ -20,6 +20,10 @@ Indices<double> simulate_law(const Scenario& scenario, const double* theta, cons
 template <template <typename> class Law>
 void simulate_law_lanes(const Scenario& scenario, const double* const* theta, int count, int width,
                         IndexScope scope, Indices<double>* out, const LaneInputs& inputs) {
+#if AUVTUNE_WIDE_LANES
+  if (width == kWideBatchLanes && scope == IndexScope::kSamples)  // only where wide_lanes_supported()
+    return rollout_lanes_wide<Law>(scenario, theta, count, out, inputs);
+#endif
   if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope, inputs);
   if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out, scope, inputs);
   if (width == 1) {

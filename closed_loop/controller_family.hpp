@@ -26,7 +26,8 @@ struct ControllerFamilyInfo {
   // One double rollout (what `simulate` and every objective evaluation run).
   Indices<double> (*simulate)(const Scenario&, const double* theta, const SampleSink* sink, int trace_every,
                               IndexScope scope) = nullptr;
-  // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, lane l with theta[l]
+  // `count` rollouts (1..width) on SIMD lanes of `width` ∈ {1, 2, 4}, or 16 with the sample
+  // scope where wide_lanes_supported(), lane l with theta[l]
   // (closed_loop/batch_rollout.hpp); bit-identical to `simulate` per lane. With
   // `inputs.abandon_above` (count thresholds, or null), lanes may stop early (early
   // abandoning; width 1 never does); `inputs.disturbance_table`: the batch's E(t_n).

@@ -42,8 +42,10 @@ namespace lanes_detail {
 // fused vfmaddsub from scalar code, see CMakeLists.txt).
 template <int N>
 constexpr int chunk_width() {
-  return N % 4 == 0 ? 4 : (N % 2 == 0 ? 2 : 1);
+  return (N >= 16 && N % 8 == 0) ? 8 : (N % 4 == 0 ? 4 : (N % 2 == 0 ? 2 : 1));
 }
+typedef double F64x8 __attribute__((vector_size(64)));
+typedef std::int64_t I64x8 __attribute__((vector_size(64)));
 typedef double F64x4 __attribute__((vector_size(32)));
 typedef std::int64_t I64x4 __attribute__((vector_size(32)));
 typedef double F64x2 __attribute__((vector_size(16)));
@@ -51,6 +53,11 @@ typedef std::int64_t I64x2 __attribute__((vector_size(16)));
 
 template <int W>
 struct ChunkTypes;
+template <>
+struct ChunkTypes<8> {
+  using F = F64x8;
+  using I = I64x8;
+};
 template <>
 struct ChunkTypes<4> {
   using F = F64x4;
@@ -262,6 +269,13 @@ inline Lanes<N> sqrt(const Lanes<N>& a) {
 #if defined(__AVX__)
     } else if constexpr (Lanes<N>::kW == 4) {
       r.c[k] = __builtin_ia32_sqrtpd256(a.c[k]);
+    } else if constexpr (Lanes<N>::kW == 8) {
+      // Two 256-bit square roots: valid with or without AVX-512 in the calling context
+      // (the 8-wide chunk is used by the AVX-512 rollout, batch_rollout_avx512.cpp).
+      using lanes_detail::F64x4;
+      const F64x4 lo = __builtin_ia32_sqrtpd256(__builtin_shufflevector(a.c[k], a.c[k], 0, 1, 2, 3));
+      const F64x4 hi = __builtin_ia32_sqrtpd256(__builtin_shufflevector(a.c[k], a.c[k], 4, 5, 6, 7));
+      r.c[k] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
 #endif
 #if defined(__SSE2__)
     } else if constexpr (Lanes<N>::kW == 2) {

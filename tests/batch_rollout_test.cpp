@@ -2,7 +2,8 @@
 // member of a population: every index, the objective, the non-finite flag and
 // steps_completed, the per-stage control indices (IndexScope::kStages, the default; and
 // kSamples, what tuning runs), for each controller family and both controller modes, with a
-// disturbance, ragged population sizes (tails of every chunk width) and diverging θ.
+// disturbance, ragged population sizes (tails of every chunk width) and diverging θ; the
+// 16-lane AVX-512 path where the CPU has it (skipped, and said so, where it does not).
 // Doubles are compared by their bit patterns (EXPECT_EQ on the uint64), which is
 // EXPECT_EQ on the value but also well-defined for an index that overflowed to NaN.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -158,6 +160,32 @@ TEST_P(BatchRollout, ObjectiveBatchEqualsEvaluateAndIgnoresThreadCount) {
   }
 }
 
+// The AVX-512 path (16 lanes, sample scope): a full wide chunk, a partly filled one (11
+// members), diverging θ in both, against simulate() and against the 4-lane path.
+TEST_P(BatchRollout, WideLanesMatchSimulateAndTheFourLanePath) {
+  if (!wide_lanes_supported()) {
+    GTEST_SKIP() << "this CPU has no AVX-512: the wide path is not taken here";
+  }
+  const auto [family, mode] = GetParam();
+  const Scenario s = short_disturbed(mode);
+  std::vector<Eigen::VectorXd> population = random_population(family, s, kWideBatchLanes + 11, 29);
+  population[5] = diverging_theta(family, s);
+  population[kWideBatchLanes + 7] = diverging_theta(family, s);
+  const std::vector<Indices<double>> wide =
+      simulate_batch(family, s, population, 2, IndexScope::kSamples, nullptr, kWideBatchLanes);
+  const std::vector<Indices<double>> narrow =
+      simulate_batch(family, s, population, 2, IndexScope::kSamples, nullptr, kBatchLanes);
+  ASSERT_EQ(wide.size(), population.size());
+  for (size_t m = 0; m < population.size(); ++m) {
+    expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
+                     "wide, member " + std::to_string(m));
+    expect_identical(narrow[m], wide[m], "wide vs 4 lanes, member " + std::to_string(m));
+  }
+  if (can_diverge(family)) {
+    EXPECT_TRUE(wide[5].nonfinite && wide[kWideBatchLanes + 7].nonfinite);
+  }
+}
+
 std::string param_name(const ::testing::TestParamInfo<BatchRollout::ParamType>& info) {
   return family_name(std::get<0>(info.param)) +
          (std::get<1>(info.param) == ControllerMode::kContinuous ? "_continuous" : "_sampled");
@@ -184,6 +212,56 @@ TEST(BatchRollout, SaturationCurrentAndBoundaryLayerPathsMatch) {
       expect_identical(simulate(family, s, population[m]), batched[m],
                        family_name(family) + " member " + std::to_string(m));
   }
+}
+
+TEST(BatchRollout, WideLanesMatchOnTheRealisticPathsForEveryFamily) {
+  if (!wide_lanes_supported()) {
+    GTEST_SKIP() << "this CPU has no AVX-512: the wide path is not taken here";
+  }
+  Scenario s = short_disturbed(ControllerMode::kSampled);
+  s.disturbance.tau_max = Vec3<double>(150.0, 200.0, 40.0);
+  s.disturbance.current_speed_mps = 0.3;
+  s.disturbance.current_direction_rad = 1.0;
+  s.boundary_layer = 0.05;
+  for (ControllerFamily family : controller_families()) {
+    if (!has_lanes_path(family)) continue;
+    const std::vector<Eigen::VectorXd> population = random_population(family, s, kWideBatchLanes, 31);
+    const std::vector<Indices<double>> wide =
+        simulate_batch(family, s, population, 1, IndexScope::kSamples, nullptr, kWideBatchLanes);
+    for (int m = 0; m < kWideBatchLanes; ++m)
+      expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
+                       family_name(family) + " member " + std::to_string(m));
+  }
+}
+
+TEST(BatchRollout, LaneWidthsOtherThanTheAvailableOnesAreRejected) {
+  const Scenario s = short_disturbed(ControllerMode::kContinuous);
+  const std::vector<Eigen::VectorXd> population = random_population(parse_family("smc"), s, 2, 3);
+  try {
+    simulate_batch(parse_family("smc"), s, population, 1, IndexScope::kSamples, nullptr, 8);
+    ADD_FAILURE() << "lane width 8 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lane width 8"), std::string::npos) << e.what();
+  }
+  if (!wide_lanes_supported()) {
+    EXPECT_THROW(simulate_batch(parse_family("smc"), s, population, 1, IndexScope::kSamples, nullptr, 16),
+                 std::invalid_argument);
+  }
+  // The environment's choice: 4 is always there; anything else but 16 is named in the error.
+  const char* before = std::getenv("AUVTUNE_LANES");
+  const std::string saved = before != nullptr ? before : "";
+  setenv("AUVTUNE_LANES", "4", 1);
+  EXPECT_EQ(batch_lane_width(), kBatchLanes);
+  setenv("AUVTUNE_LANES", "eight", 1);
+  try {
+    batch_lane_width();
+    ADD_FAILURE() << "AUVTUNE_LANES=eight was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'eight'"), std::string::npos) << e.what();
+  }
+  if (before != nullptr) setenv("AUVTUNE_LANES", saved.c_str(), 1);
+  else unsetenv("AUVTUNE_LANES");
+  EXPECT_EQ(batch_lane_width(), wide_lanes_supported() ? kWideBatchLanes : kBatchLanes);
 }
 
 TEST(BatchRollout, FsmcSampledCentroidReferenceModeMatches) {

@@ -321,6 +321,19 @@ TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
   const auvtune::testing::CliRun r = auvtune::testing::run("--version");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("auvtune 0.2.0"), std::string::npos) << r.output;
+  // Which path: read independently from the kernel's CPU flags.
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, flags;
+  while (std::getline(cpuinfo, line))
+    if (line.rfind("flags", 0) == 0) {
+      flags = line + " ";
+      break;
+    }
+  bool wide = !flags.empty();
+  for (const char* f : {" avx512f ", " avx512dq ", " avx512vl ", " avx512bw ", " avx512cd "})
+    wide = wide && flags.find(f) != std::string::npos;
+  const std::string path = wide ? "AVX-512, 16 lanes" : "AVX2, 4 lanes";
+  EXPECT_NE(r.output.find("(batched rollout: " + path + ")"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -81,6 +81,34 @@ TEST(EarlyAbandoning, RolloutsStopOnlyPastTheirThresholdAndReportALowerBound) {
   }
 }
 
+// The 16-lane AVX-512 path stops the same members at the same partial sums as 4 lanes do.
+TEST(EarlyAbandoning, TheWidePathStopsTheSameMembersWithTheSameBounds) {
+  if (!wide_lanes_supported()) {
+    GTEST_SKIP() << "this CPU has no AVX-512: the wide path is not taken here";
+  }
+  for (const std::string name : {"smc", "fsmc"}) {
+    const ControllerFamily family = parse_family(name);
+    const Scenario s = short_scenario(3.0);
+    const std::vector<Eigen::VectorXd> points = random_points(family, s, kWideBatchLanes + 11, 17);
+    const std::vector<Indices<double>> exact = simulate_batch(family, s, points, 1, IndexScope::kSamples);
+    std::vector<double> thresholds;
+    for (size_t i = 0; i < points.size(); ++i) thresholds.push_back(i % 3 == 0 ? 0.5 * exact[i].objective : kInf);
+    const std::vector<Indices<double>> wide =
+        simulate_batch(family, s, points, 2, IndexScope::kSamples, &thresholds, kWideBatchLanes);
+    const std::vector<Indices<double>> narrow =
+        simulate_batch(family, s, points, 2, IndexScope::kSamples, &thresholds, kBatchLanes);
+    int stopped = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      SCOPED_TRACE(name + " member " + std::to_string(i));
+      EXPECT_EQ(wide[i].abandoned, narrow[i].abandoned);
+      EXPECT_EQ(wide[i].objective, narrow[i].objective);
+      EXPECT_EQ(wide[i].steps_completed, narrow[i].steps_completed);
+      stopped += wide[i].abandoned ? 1 : 0;
+    }
+    EXPECT_GE(stopped, 5) << name;
+  }
+}
+
 TEST(EarlyAbandoning, ALoneMemberAndAThresholdSizeMismatch) {
   const ControllerFamily family = parse_family("smc");
   const Scenario s = short_scenario(2.0);
