@@ -1,28 +1,31 @@
 #!/usr/bin/env bash
-# CPU time per evaluation of sequential tuners inside `auvtune compare`: up to 8 runs per
-# worker with their evaluations batched by the evaluation broker (the default) against one
-# run per worker (--runs-per-worker 1). CPU time, not wall time, so that the ratio holds on
-# a machine that is busy with other work; both variants make identical runs.
-# Usage: bash bench/compare_broker.sh [BUDGET] [CONTROLLER]
+# CPU time per evaluation of sequential tuners inside `auvtune compare`: CMA-ES and restarted
+# Nelder-Mead, SEEDS seeds each, in one worker with their evaluations batched by the
+# evaluation broker (the default runs per worker: 16 on a CPU with AVX-512, else 8) against
+# one run per worker (--runs-per-worker 1). CPU time, not wall time, so that the ratio holds
+# on a machine that is busy with other work; both variants make identical runs.
+# Usage: [SEEDS=8] bash bench/compare_broker.sh [BUDGET] [CONTROLLER]
 set -euo pipefail
 budget=${1:-300}
 controller=${2:-smc}
+seeds=${SEEDS:-8}
 bin=${AUVTUNE_BIN:-build/auvtune}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cpu() {  # user + system seconds of one compare
   /usr/bin/time -f "%U %S" -o "$tmp/time" "$bin" compare --controllers "$controller" \
-    --tuners pagmo:cmaes,restart:nlopt:LN_NELDERMEAD --seeds 4 --budget "$budget" --threads 1 \
+    --tuners pagmo:cmaes,restart:nlopt:LN_NELDERMEAD --seeds "$seeds" --budget "$budget" --threads 1 \
     --quiet --no-plots --out "$tmp/$1" "${@:2}" > /dev/null
   awk '{print $1 + $2}' "$tmp/time"
 }
 grouped=$(cpu grouped)
 single=$(cpu single --runs-per-worker 1)
-evals=$((8 * budget))
-awk -v g="$grouped" -v s="$single" -v n="$evals" -v c="$controller" 'BEGIN {
-  printf "%s, 8 runs x %d evaluations\n", c, n / 8
-  printf "  batched (8 runs per worker): %7.2f s CPU  %6.2f ms per evaluation\n", g, 1000 * g / n
-  printf "  one run per worker:          %7.2f s CPU  %6.2f ms per evaluation\n", s, 1000 * s / n
+runs=$((2 * seeds))
+evals=$((runs * budget))
+awk -v g="$grouped" -v s="$single" -v n="$evals" -v r="$runs" -v c="$controller" 'BEGIN {
+  printf "%s, %d runs x %d evaluations\n", c, r, n / r
+  printf "  batched (default runs per worker): %7.2f s CPU  %6.2f ms per evaluation\n", g, 1000 * g / n
+  printf "  one run per worker:                %7.2f s CPU  %6.2f ms per evaluation\n", s, 1000 * s / n
   printf "  ratio: %.2fx less CPU per evaluation\n", s / g
 }'
 if ! diff -q <(cd "$tmp/grouped/tables" && cat *.csv) <(cd "$tmp/single/tables" && cat *.csv) > /dev/null; then

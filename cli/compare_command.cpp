@@ -25,6 +25,7 @@
 #include "problems/problem.hpp"
 #include "problems/reference_value.hpp"
 #include "experiments/compare_runner.hpp"
+#include "closed_loop/batch_rollout.hpp"
 #include "closed_loop/scenario_file.hpp"
 #include <nlohmann/json.hpp>
 #include "tuners/tuner_registry.hpp"
@@ -53,8 +54,10 @@ const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh
                                                   "problems"};
 
 // Runs of one family per worker process, their evaluations batched (experiments/compare_runner.hpp):
-// two groups of the batched rollout's 4 lanes.
-constexpr int kDefaultRunsPerWorker = 8;
+// one chunk of the batched rollout's 16 lanes where the CPU has AVX-512, else two of its 4
+// lanes. Measured (bench/compare_broker.sh, 16 CMA-ES and Nelder-Mead runs on a Xeon VM): 6.1
+// ms CPU per evaluation with 16 per worker, 8.2 with 8, 20.8 with one. Results do not depend on it.
+int default_runs_per_worker() { return wide_lanes_supported() ? kWideBatchLanes : 2 * kBatchLanes; }
 
 struct CompareOptions {
   std::string controllers = "all";
@@ -63,7 +66,7 @@ struct CompareOptions {
   std::string seeds;      // default 10 (quick: 3)
   std::string budget;     // default 5000 (quick: 300)
   std::string threads;    // default: hardware concurrency
-  std::string runs_per_worker;  // default kDefaultRunsPerWorker
+  std::string runs_per_worker;  // default default_runs_per_worker()
   std::string horizon_s;  // default: the scenario's (quick: 5 s, unless --set gives the horizon)
   std::string out_dir;  // empty: a new runs/compare-<time>
   bool quick = false, resume = false, force = false, quiet = false, report_only = false, no_plots = false;
@@ -79,7 +82,7 @@ struct CompareOptions {
 int runs_per_worker_of(const CompareOptions& o, const CLI::App& cmd) {
   return cmd.count("--runs-per-worker")
              ? static_cast<int>(parse_integer("--runs-per-worker", o.runs_per_worker, 1, 64))
-             : kDefaultRunsPerWorker;
+             : default_runs_per_worker();
 }
 
 // How the runs were executed, for the report and wall/sessions.csv (no commas).
@@ -463,7 +466,8 @@ void add_compare_command(CLI::App& app) {
                   "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
   cmd->add_option("--runs-per-worker", opt->runs_per_worker,
                   "runs of one controller family per worker process, one thread each, their evaluations batched "
-                  "across SIMD lanes (default 8; 1: one run per process); changes the speed, never a result");
+                  "across SIMD lanes (default 16 on a CPU with AVX-512, else 8; 1: one run per process); changes the "
+                  "speed, never a result");
   cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5 unless --set gives it)");
   cmd->add_option("--out", opt->out_dir,
                   "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");
