@@ -14,6 +14,9 @@ Markdown table of the measured figures and of the goals:
   FSMC vs SMC rollout        BM_RolloutDouble/fsmc time / BM_RolloutDouble/smc time
   exact centroid vs fuzzylite BM_Fuzzylite/resolution:100 time / BM_ScheduleExact time
 
+BM_Population runs the widest path the CPU has (16 lanes with AVX-512, else 4);
+BM_PopulationLanes/smc/lanes:{4,16} gives the two side by side.
+
 Single-threaded ratios use CPU time (less disturbed by other processes on a shared
 machine); the thread-scaling ratio uses real time, as the benchmarks are UseRealTime.
 Exit status 0 even when a goal is missed: this reports, it does not judge.
@@ -36,6 +39,8 @@ def load(path):
     for b in doc.get("benchmarks", []):
         if b.get("run_type", "iteration") != "iteration":
             continue  # aggregates are recomputed here from the repetitions
+        if b.get("error_occurred"):
+            continue  # skipped (e.g. the 16-lane path on a CPU without AVX-512)
         name = b.get("run_name", b["name"])
         unit = TIME_UNIT_S[b.get("time_unit", "ns")]
         r = runs.setdefault(name, {"cpu_s": [], "real_s": [], "items_per_second": [], "rollouts_per_s": []})
@@ -100,7 +105,7 @@ def main(argv):
          lambda r: r >= 1.9),
         ("FSMC vs SMC nominal 40 s rollout time (double)",
          ratio(get(rollout, "BM_RolloutDouble/fsmc", "cpu_s"), get(rollout, "BM_RolloutDouble/smc", "cpu_s")),
-         "<= 1.5", lambda r: r <= 1.5),
+         "<= 1.3", lambda r: r <= 1.3),
         ("fuzzylite (resolution 100) vs exact-centroid inference time",
          ratio(get(fuzzy, "BM_Fuzzylite/resolution:100", "cpu_s"), get(fuzzy, "BM_ScheduleExact", "cpu_s")),
          ">= 50", lambda r: r >= 50),
@@ -134,6 +139,8 @@ def main(argv):
                  f"{fmt(ratio(get(rollout, pop2, 'rollouts_per_s'), get(rollout, loop2, 'rollouts_per_s')))} |")
     lines.append(f"| scalar OpenMP loop, 2 threads vs 1 (real time) | "
                  f"{fmt(ratio(get(rollout, loop2, 'rollouts_per_s'), get(rollout, loop1, 'rollouts_per_s')))} |")
+    lines.append(f"| 16-lane (AVX-512) vs 4-lane path, SMC population, 1 thread (real time; n/a without AVX-512) | "
+                 f"{fmt(ratio(get(rollout, 'BM_PopulationLanes/smc/lanes:16/real_time', 'rollouts_per_s'), get(rollout, 'BM_PopulationLanes/smc/lanes:4/real_time', 'rollouts_per_s')))} |")
     lines.append(f"| Jet<6> vs double SMC rollout time (cost of a 6-parameter gradient) | "
                  f"{fmt(ratio(get(rollout, 'BM_RolloutJet/smc', 'cpu_s'), get(rollout, 'BM_RolloutDouble/smc', 'cpu_s')))} |")
     lines.append(f"| Jet<18> vs double FSMC rollout time | "
