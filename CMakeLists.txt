@@ -258,6 +258,16 @@ if(AUVTUNE_BUILD_TESTS)
                                  ${PROJECT_SOURCE_DIR})
   add_test(NAME layering_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layering_test.py
                                            --self-test ${PROJECT_SOURCE_DIR})
+  # No fused multiply-add in the project's code (bit-identity of the scalar, 4-lane and
+  # 16-lane paths); the self-test shows the check finds them (libm has FMA variants).
+  add_test(NAME no_fused_multiply_add COMMAND bash ${PROJECT_SOURCE_DIR}/tests/no_fma_test.sh
+                                              $<TARGET_FILE:auvtune> $<TARGET_FILE:batch_rollout_test>)
+  if(EXISTS /lib/x86_64-linux-gnu/libm.so.6)
+    add_test(NAME no_fused_multiply_add_self_test COMMAND bash ${PROJECT_SOURCE_DIR}/tests/no_fma_test.sh
+                                                          /lib/x86_64-linux-gnu/libm.so.6)
+    set_tests_properties(no_fused_multiply_add_self_test PROPERTIES
+                         PASS_REGULAR_EXPRESSION "libm.so.6: [0-9]+ fused multiply-add instruction")
+  endif()
   # The A/B benchmark comparison (scripts/bench_ab.sh) on synthetic samples.
   add_test(NAME bench_ab_compare COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bench_ab_compare_test.py
                                          ${PROJECT_SOURCE_DIR})
