@@ -51,10 +51,20 @@ int run_cli(int argc, char** argv) {
   // A file size limit (ulimit -f) makes write(2) fail with EFBIG, reported with the file's
   // name like any other write error, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // AUVTUNE_LANES (closed_loop/batch_rollout.hpp) is checked before any work.
+  int lanes = 0;
+  try {
+    lanes = batch_lane_width();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "auvtune: error: " << e.what() << "\n";
+    return 2;
+  }
   CLI::App app{"auvtune: benchmark controller tuners on the AUV FSMC paper's closed loop"};
-  // The version, and which batched-rollout path this CPU takes (the same bits either way).
-  app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION + " (batched rollout: " +
-                                        (wide_lanes_supported() ? "AVX-512, 16 lanes" : "AVX2, 4 lanes") + ")");
+  // The version, and which batched-rollout path this run takes (the same bits either way).
+  const std::string path = lanes == kWideBatchLanes ? "AVX-512, 16 lanes"
+                           : wide_lanes_supported() ? "AVX2, 4 lanes: AUVTUNE_LANES=4"
+                                                    : "AVX2, 4 lanes";
+  app.set_version_flag("--version", std::string("auvtune ") + AUVTUNE_VERSION + " (batched rollout: " + path + ")");
   app.require_subcommand(1);
   add_simulate_command(app);
   add_tune_command(app);

@@ -57,7 +57,7 @@ const std::vector<std::string> kCompareOutputs = {"runs", "tables", "wall", "ioh
 // one chunk of the batched rollout's 16 lanes where the CPU has AVX-512, else two of its 4
 // lanes. Measured (bench/compare_broker.sh, 16 CMA-ES and Nelder-Mead runs on a Xeon VM): 6.1
 // ms CPU per evaluation with 16 per worker, 8.2 with 8, 20.8 with one. Results do not depend on it.
-int default_runs_per_worker() { return wide_lanes_supported() ? kWideBatchLanes : 2 * kBatchLanes; }
+int default_runs_per_worker() { return batch_lane_width() == kWideBatchLanes ? kWideBatchLanes : 2 * kBatchLanes; }
 
 struct CompareOptions {
   std::string controllers = "all";

@@ -1,7 +1,9 @@
 #include "closed_loop/batch_rollout.hpp"
 
 #include "support/parallel_for.hpp"
+#include <algorithm>
 #include <cstdlib>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -20,26 +22,17 @@
 namespace auvtune {
 namespace {
 
-// One unit of work: members [begin, begin + count) run in one chunk of `width` lanes.
-struct Chunk {
-  int begin;
-  int count;
-  int width;  // kWideBatchLanes, kBatchLanes, 2, or 1 (= the scalar rollout)
-};
-
-// Full chunks of `widest`; a remainder of more than 8 members in one more, partly filled,
-// wide chunk (one 16-lane chunk takes about the time of 2.5 chunks of 4: measured 1.5-2x the
-// rate per lane); then full chunks of kBatchLanes, then the tail. Largest first, so that the
-// dynamic schedule of parallel_for ends with the small ones. `min_width` 2 keeps a lone tail
-// member on lanes (the scalar rollout cannot abandon), so whether a member stops early does
-// not depend on where in a batch it sits. Which chunk a member lands in never changes its bits.
-std::vector<Chunk> plan_chunks(int members, int min_width, int widest) {
-  std::vector<Chunk> chunks;
+// Members [0, members) with k wide chunks first (the last one partly filled if 16k > members),
+// then full chunks of kBatchLanes, then the tail. `min_width` 2 keeps a lone tail member on
+// lanes (the scalar rollout cannot abandon), so whether a member stops early does not depend
+// on where in a batch it sits.
+std::vector<BatchChunk> plan_with(int members, int min_width, int wide_chunks) {
+  std::vector<BatchChunk> chunks;
   int begin = 0;
-  for (; begin + widest <= members; begin += widest) chunks.push_back({begin, widest, widest});
-  if (widest > kBatchLanes && members - begin > 2 * kBatchLanes) {
-    chunks.push_back({begin, members - begin, widest});
-    begin = members;
+  for (int k = 0; k < wide_chunks && begin < members; ++k) {
+    const int count = std::min(kWideBatchLanes, members - begin);
+    chunks.push_back({begin, count, kWideBatchLanes});
+    begin += count;
   }
   for (; begin + kBatchLanes <= members; begin += kBatchLanes) chunks.push_back({begin, kBatchLanes, kBatchLanes});
   const int tail = members - begin;
@@ -50,6 +43,47 @@ std::vector<Chunk> plan_chunks(int members, int min_width, int widest) {
   }
   return chunks;
 }
+
+// Time of a chunk in units of one 4-lane chunk. Measured on the Xeon VM (AVX-512): 16 lanes
+// run at 1.4-2.0x the per-lane rate of 4 lanes, so a 16-lane chunk takes about 2.5 units; a
+// 2-lane chunk or one scalar rollout about 0.8.
+double chunk_cost(const BatchChunk& c) {
+  return c.width == kWideBatchLanes ? 2.5 : (c.width == kBatchLanes ? 1.0 : 0.8);
+}
+
+// Finish time of the plan when `threads` threads take the chunks in order, each the next one
+// as it becomes free (parallel_for's dynamic schedule), and the plan's total cost.
+std::pair<double, double> makespan_and_total(const std::vector<BatchChunk>& chunks, int threads) {
+  std::vector<double> load(static_cast<std::size_t>(threads), 0.0);
+  double total = 0.0;
+  for (const BatchChunk& c : chunks) {
+    *std::min_element(load.begin(), load.end()) += chunk_cost(c);
+    total += chunk_cost(c);
+  }
+  return {*std::max_element(load.begin(), load.end()), total};
+}
+
+}  // namespace
+
+std::vector<BatchChunk> plan_batch_chunks(int members, int threads, int lane_width, int min_width) {
+  threads = std::max(1, threads);
+  std::vector<BatchChunk> best = plan_with(members, min_width, 0);
+  if (lane_width != kWideBatchLanes) return best;
+  std::pair<double, double> best_cost = makespan_and_total(best, threads);
+  const int most = (members + kWideBatchLanes - 1) / kWideBatchLanes;
+  for (int k = 1; k <= most; ++k) {
+    std::vector<BatchChunk> plan = plan_with(members, min_width, k);
+    const std::pair<double, double> cost = makespan_and_total(plan, threads);
+    if (cost.first < best_cost.first - 1e-9 ||
+        (cost.first < best_cost.first + 1e-9 && cost.second < best_cost.second - 1e-9)) {
+      best = std::move(plan);
+      best_cost = cost;
+    }
+  }
+  return best;
+}
+
+namespace {
 
 bool cpu_has_wide_lanes() {
 #if AUVTUNE_WIDE_LANES
@@ -81,7 +115,9 @@ int batch_lane_width() {
       throw std::invalid_argument("AUVTUNE_LANES=16: this CPU or build has no AVX-512 path (use 4, or unset it)");
     return kWideBatchLanes;
   }
-  throw std::invalid_argument("AUVTUNE_LANES='" + value + "': expected 4 or 16 (or unset: the widest this CPU runs)");
+  throw std::invalid_argument("AUVTUNE_LANES='" + value + "': expected 4" +
+                              (wide_lanes_supported() ? " or 16" : " (this CPU has no 16-lane path)") +
+                              ", or unset: the widest this CPU runs");
 }
 
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
@@ -101,7 +137,8 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   const int members = static_cast<int>(population.size());
   std::vector<Indices<double>> out(population.size());
   const int min_width = abandon_above != nullptr ? 2 : 1;
-  const std::vector<Chunk> chunks = has_lanes_path(family) ? plan_chunks(members, min_width, widest) : std::vector<Chunk>{};
+  const std::vector<BatchChunk> chunks =
+      has_lanes_path(family) ? plan_batch_chunks(members, threads, widest, min_width) : std::vector<BatchChunk>{};
   const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
   // E(t_n) depends on the scenario and n only: with more than one chunk, computed once here
   // (the same values each chunk would compute; measured: the draws and the current's
@@ -117,7 +154,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
       out[u] = simulate(family, scenario, population[u], nullptr, 1, scope);
       return;
     }
-    const Chunk& c = chunks[u];
+    const BatchChunk& c = chunks[u];
     const double* theta[kWideBatchLanes];
     for (int l = 0; l < c.count; ++l) theta[l] = population[c.begin + l].data();
     LaneInputs inputs;

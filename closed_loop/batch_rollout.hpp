@@ -39,8 +39,9 @@ inline constexpr int kBatchLanes = 4;
 // AVX-512 (AUVTUNE_WIDE_TARGET) and taken at run time only on a CPU that has it
 // (wide_lanes_supported()). Two independent vectors per value give the out-of-order core
 // two dependent chains to overlap; one 512-bit vector (8 lanes) or 32 lanes did not pay
-// (bench/rollout_benchmark.cpp BM_BatchChunk). Same IEEE operations, no FMA (the target
-// adds AVX-512 instructions, -ffp-contract=off still holds), so the same bits.
+// (stand-alone timings, README "Benchmarks"; BM_BatchChunk/<ctrl>/lanes:16 measures this
+// one). Same IEEE operations, no FMA (the target adds AVX-512 instructions, -ffp-contract=off
+// still holds; ctest no_fused_multiply_add checks the binaries), so the same bits.
 inline constexpr int kWideBatchLanes = 16;
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(AUVTUNE_NO_WIDE_LANES)
 #define AUVTUNE_WIDE_LANES 1
@@ -55,8 +56,24 @@ bool wide_lanes_supported();
 // The widest chunk simulate_batch uses by default: kWideBatchLanes where supported, else
 // kBatchLanes. The environment variable AUVTUNE_LANES=4 keeps the 4-lane path (for A/B
 // measurements on one machine); AUVTUNE_LANES=16 on a CPU without AVX-512, or any other
-// value, is an std::invalid_argument naming it.
+// value, is an std::invalid_argument naming it (the CLI checks it at start).
 int batch_lane_width();
+
+// One unit of simulate_batch's work: members [begin, begin + count) in one chunk of `width`
+// lanes (kWideBatchLanes, kBatchLanes, 2, or 1 = the scalar rollout).
+struct BatchChunk {
+  int begin;
+  int count;
+  int width;
+};
+// How simulate_batch cuts `members` into chunks for `threads` threads: with lane_width
+// kBatchLanes, full chunks of 4 and the tail in the narrowest chunk that holds it (at least
+// `min_width`); with kWideBatchLanes, k chunks of 16 first (the last possibly partly filled),
+// the k that finishes first under parallel_for's dynamic schedule, by a cost model measured
+// on an AVX-512 machine (a 16-lane chunk ≈ 2.5 four-lane chunks; ties: the least total
+// work). E.g. 16 members on 2 threads: four chunks of 4; on 1 thread: one of 16. Which chunk
+// a member lands in never changes its bits, only the time.
+std::vector<BatchChunk> plan_batch_chunks(int members, int threads, int lane_width, int min_width);
 
 namespace batch_detail {
 
@@ -182,7 +199,9 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
 #if AUVTUNE_WIDE_LANES
 // rollout_lanes_with on kWideBatchLanes lanes, compiled for AVX-512: call only where
 // wide_lanes_supported(). flatten inlines the whole kernel here, so all of it is AVX-512
-// code and nothing else is (no template shared with other callers is compiled for it).
+// code and nothing else is (no template shared with other callers is compiled for it). In
+// the sanitizer build (AUVTUNE_NO_FLATTEN) the kernel stays out of line and is generic
+// x86-64-v3 code on 64-byte vectors: the same bits, not the AVX-512 instructions.
 template <template <typename> class Controller, bool kExtras>
 AUVTUNE_WIDE_TARGET AUVTUNE_FLATTEN void rollout_wide_with(const Scenario& scenario, const double* const* theta,
                                                            int lanes_used, Indices<double>* out,
@@ -201,10 +220,11 @@ void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, in
 #endif
 
 // Rollouts of a whole population for one controller family, bit-identical per member to
-// simulate(family, scenario, population[i]). Full chunks of `lane_width` lanes (0: the
-// default, batch_lane_width(); else kBatchLanes or, where supported, kWideBatchLanes —
-// anything else is an std::invalid_argument), then full chunks of kBatchLanes, the tail in
-// the narrowest chunk (4, 2 lanes, or the scalar rollout) that holds it; chunks are
+// simulate(family, scenario, population[i]). Chunks as plan_batch_chunks() cuts them, with
+// `lane_width` lanes at most (0: the default, batch_lane_width(); else kBatchLanes or, where
+// supported, kWideBatchLanes — anything else is an std::invalid_argument; the stage scope
+// always runs on kBatchLanes), the tail in the narrowest chunk (4, 2 lanes, or the scalar
+// rollout) that holds it; chunks are
 // spread over `threads` OpenMP threads (≤ 0: 1). Each member's result depends on its θ
 // only, so it does not depend on `threads` or on the population's size or order.
 // Throws std::invalid_argument (from check_parameters) for the lowest-indexed invalid θ,

@@ -6,12 +6,13 @@
 // instantiated with S = double computes for rollout l: nothing here reassociates, fuses
 // (the build has -ffp-contract=off -mno-fma) or approximates.
 //
-// Storage: N doubles, contiguous, as N/W chunks of W = 4 (or 2, or 1) lanes, each chunk a
-// GCC vector-extension value (one ymm register for W = 4). The operators are written on
-// the chunks rather than as per-lane loops left to the auto-vectoriser: GCC 12's SLP pass
-// vectorised the per-lane loops only partly (scalar compares and shuffles in the blends)
-// and is the pass that forms vfmaddsub (see CMakeLists.txt); on chunks the vector code is
-// explicit. Lane access: x[l], x.set(l, v), lane_of(), set_lane().
+// Storage: N doubles, contiguous, as N/W chunks of W = 8 (N ≥ 16, N a multiple of 8), 4, 2
+// or 1 lanes, each chunk a GCC vector-extension value (one zmm register for W = 8 where the
+// calling function is compiled for AVX-512, else GCC splits it; one ymm register for W = 4).
+// The operators are written on the chunks rather than as per-lane loops left to the
+// auto-vectoriser: GCC 12's SLP pass vectorised the per-lane loops only partly (scalar
+// compares and shuffles in the blends) and is the pass that forms vfmaddsub (see
+// CMakeLists.txt); on chunks the vector code is explicit. Lane access: x[l], x.set(l, v), lane_of(), set_lane().
 //
 // Comparisons return a LaneMask<N> (all-ones / all-zeros per lane). Code shared with the
 // scalar types branches on S comparisons only through select(mask, a, b)
@@ -36,10 +37,10 @@ namespace auvtune {
 
 namespace lanes_detail {
 
-// Lanes are stored as K chunks of W doubles, each chunk a GCC vector-extension value (one
-// ymm register for W = 4 with AVX, xmm for W = 2). Operators are written on the chunks,
-// so the vector code does not depend on the auto-vectoriser (whose SLP pass also forms
-// fused vfmaddsub from scalar code, see CMakeLists.txt).
+// Lanes are stored as K chunks of W doubles, each chunk a GCC vector-extension value (zmm
+// for W = 8 under AVX-512, ymm for W = 4 with AVX, xmm for W = 2). Operators are written on
+// the chunks, so the vector code does not depend on the auto-vectoriser (whose SLP pass also
+// forms fused vfmaddsub from scalar code, see CMakeLists.txt).
 template <int N>
 constexpr int chunk_width() {
   return (N >= 16 && N % 8 == 0) ? 8 : (N % 4 == 0 ? 4 : (N % 2 == 0 ? 2 : 1));
@@ -270,8 +271,8 @@ inline Lanes<N> sqrt(const Lanes<N>& a) {
     } else if constexpr (Lanes<N>::kW == 4) {
       r.c[k] = __builtin_ia32_sqrtpd256(a.c[k]);
     } else if constexpr (Lanes<N>::kW == 8) {
-      // Two 256-bit square roots: valid with or without AVX-512 in the calling context
-      // (the 8-wide chunk is used by the AVX-512 rollout, batch_rollout_avx512.cpp).
+      // Two 256-bit square roots: valid with or without AVX-512 in the calling function
+      // (the 8-wide chunk serves the AVX-512 rollout, rollout_wide_with in batch_rollout.hpp).
       using lanes_detail::F64x4;
       const F64x4 lo = __builtin_ia32_sqrtpd256(__builtin_shufflevector(a.c[k], a.c[k], 0, 1, 2, 3));
       const F64x4 hi = __builtin_ia32_sqrtpd256(__builtin_shufflevector(a.c[k], a.c[k], 4, 5, 6, 7));

@@ -171,8 +171,9 @@ TEST_P(BatchRollout, WideLanesMatchSimulateAndTheFourLanePath) {
   std::vector<Eigen::VectorXd> population = random_population(family, s, kWideBatchLanes + 11, 29);
   population[5] = diverging_theta(family, s);
   population[kWideBatchLanes + 7] = diverging_theta(family, s);
+  // One thread: the plan is two 16-lane chunks (ChunkPlan test below).
   const std::vector<Indices<double>> wide =
-      simulate_batch(family, s, population, 2, IndexScope::kSamples, nullptr, kWideBatchLanes);
+      simulate_batch(family, s, population, 1, IndexScope::kSamples, nullptr, kWideBatchLanes);
   const std::vector<Indices<double>> narrow =
       simulate_batch(family, s, population, 2, IndexScope::kSamples, nullptr, kBatchLanes);
   ASSERT_EQ(wide.size(), population.size());
@@ -214,24 +215,66 @@ TEST(BatchRollout, SaturationCurrentAndBoundaryLayerPathsMatch) {
   }
 }
 
+// Both wide kernels: without the loop's extras, and with them (a 20 ms control period and
+// measurement noise, as the realistic suite has), with saturation, a current and a boundary layer.
 TEST(BatchRollout, WideLanesMatchOnTheRealisticPathsForEveryFamily) {
   if (!wide_lanes_supported()) {
     GTEST_SKIP() << "this CPU has no AVX-512: the wide path is not taken here";
   }
-  Scenario s = short_disturbed(ControllerMode::kSampled);
-  s.disturbance.tau_max = Vec3<double>(150.0, 200.0, 40.0);
-  s.disturbance.current_speed_mps = 0.3;
-  s.disturbance.current_direction_rad = 1.0;
-  s.boundary_layer = 0.05;
-  for (ControllerFamily family : controller_families()) {
-    if (!has_lanes_path(family)) continue;
-    const std::vector<Eigen::VectorXd> population = random_population(family, s, kWideBatchLanes, 31);
-    const std::vector<Indices<double>> wide =
-        simulate_batch(family, s, population, 1, IndexScope::kSamples, nullptr, kWideBatchLanes);
-    for (int m = 0; m < kWideBatchLanes; ++m)
-      expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
-                       family_name(family) + " member " + std::to_string(m));
+  for (const bool extras : {false, true}) {
+    Scenario s = short_disturbed(ControllerMode::kSampled);
+    s.disturbance.tau_max = Vec3<double>(150.0, 200.0, 40.0);
+    s.disturbance.current_speed_mps = 0.3;
+    s.disturbance.current_direction_rad = 1.0;
+    s.boundary_layer = 0.05;
+    if (extras) {
+      s.control_period_s = 0.02;
+      s.measurement.pose_std = Vec3<double>(0.01, 0.01, 0.002);
+      s.measurement.nu_std = Vec3<double>(0.005, 0.005, 0.001);
+    }
+    ASSERT_EQ(uses_loop_extras(s), extras);
+    for (ControllerFamily family : controller_families()) {
+      if (!has_lanes_path(family)) continue;
+      const std::vector<Eigen::VectorXd> population = random_population(family, s, kWideBatchLanes, 31);
+      const std::vector<Indices<double>> wide =
+          simulate_batch(family, s, population, 1, IndexScope::kSamples, nullptr, kWideBatchLanes);
+      for (int m = 0; m < kWideBatchLanes; ++m)
+        expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
+                         family_name(family) + (extras ? " with extras" : "") + " member " + std::to_string(m));
+    }
   }
+}
+
+// The chunk plan (known answers of the cost model: a 16-lane chunk ≈ 2.5 four-lane chunks,
+// a 2-lane chunk or a scalar rollout 0.8), and that every plan covers every member once.
+std::string plan_text(const std::vector<BatchChunk>& plan) {
+  std::string out;
+  for (const BatchChunk& c : plan) out += (out.empty() ? "" : " ") + std::to_string(c.count) + "/" + std::to_string(c.width);
+  return out;
+}
+TEST(BatchRollout, ChunkPlanPicksTheWidthThatFinishesFirst) {
+  EXPECT_EQ(plan_text(plan_batch_chunks(16, 1, kWideBatchLanes, 1)), "16/16");
+  EXPECT_EQ(plan_text(plan_batch_chunks(16, 2, kWideBatchLanes, 1)), "4/4 4/4 4/4 4/4");  // 2 units, not 2.5
+  EXPECT_EQ(plan_text(plan_batch_chunks(27, 1, kWideBatchLanes, 1)), "16/16 11/16");
+  EXPECT_EQ(plan_text(plan_batch_chunks(50, 2, kWideBatchLanes, 1)), "16/16 16/16 16/16 2/2");  // the paper's PSO
+  EXPECT_EQ(plan_text(plan_batch_chunks(8, 1, kWideBatchLanes, 1)), "4/4 4/4");
+  EXPECT_EQ(plan_text(plan_batch_chunks(9, 1, kWideBatchLanes, 1)), "9/16");
+  EXPECT_EQ(plan_text(plan_batch_chunks(1, 1, kWideBatchLanes, 2)), "1/2");  // a lone member stays on lanes
+  EXPECT_EQ(plan_text(plan_batch_chunks(11, 2, kBatchLanes, 1)), "4/4 4/4 3/4");
+  EXPECT_EQ(plan_text(plan_batch_chunks(5, 1, kBatchLanes, 1)), "4/4 1/1");
+  for (int members = 0; members <= 70; ++members)
+    for (int threads : {1, 2, 3})
+      for (int width : {kBatchLanes, kWideBatchLanes}) {
+        int next = 0;
+        for (const BatchChunk& c : plan_batch_chunks(members, threads, width, 1)) {
+          EXPECT_EQ(c.begin, next);
+          EXPECT_GE(c.count, 1);
+          EXPECT_LE(c.count, c.width);
+          EXPECT_LE(c.width, width);
+          next += c.count;
+        }
+        EXPECT_EQ(next, members) << members << " members, " << threads << " threads, width " << width;
+      }
 }
 
 TEST(BatchRollout, LaneWidthsOtherThanTheAvailableOnesAreRejected) {

@@ -334,6 +334,16 @@ TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
     wide = wide && flags.find(f) != std::string::npos;
   const std::string path = wide ? "AVX-512, 16 lanes" : "AVX2, 4 lanes";
   EXPECT_NE(r.output.find("(batched rollout: " + path + ")"), std::string::npos) << r.output;
+  // AUVTUNE_LANES=4 is said; a bad value stops any command before work, naming it.
+  const auvtune::testing::CliRun narrow = auvtune::testing::run_shell(
+      "AUVTUNE_LANES=4 " + std::string(AUVTUNE_BINARY) + " --version");
+  EXPECT_EQ(narrow.exit_code, 0) << narrow.output;
+  EXPECT_NE(narrow.output.find(wide ? "AVX2, 4 lanes: AUVTUNE_LANES=4" : "AVX2, 4 lanes)"), std::string::npos)
+      << narrow.output;
+  const auvtune::testing::CliRun bad = auvtune::testing::run_shell(
+      "AUVTUNE_LANES=eight " + std::string(AUVTUNE_BINARY) + " simulate --controller smc --params paper-smc");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("AUVTUNE_LANES='eight'"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -47,7 +47,8 @@ TEST(EarlyAbandoning, RolloutsStopOnlyPastTheirThresholdAndReportALowerBound) {
   for (const std::string name : {"smc", "sta", "fsmc", "pid"}) {
     const ControllerFamily family = parse_family(name);
     const Scenario s = short_scenario(3.0);
-    const std::vector<Eigen::VectorXd> points = random_points(family, s, 15, 7);  // 3 chunks of 4, a tail of 3
+    // 3 chunks of 4, a tail of 3: the 4-lane path, whatever the CPU (the 16-lane one is below).
+    const std::vector<Eigen::VectorXd> points = random_points(family, s, 15, 7);
     const std::vector<Indices<double>> exact = simulate_batch(family, s, points, 1, IndexScope::kSamples);
     // Per member: half its value (should stop), its value itself (a partial sum never
     // exceeds it: must not stop), +inf and the penalty (never), in turn.
@@ -59,7 +60,7 @@ TEST(EarlyAbandoning, RolloutsStopOnlyPastTheirThresholdAndReportALowerBound) {
     }
     for (int threads : {1, 2}) {
       const std::vector<Indices<double>> bounded =
-          simulate_batch(family, s, points, threads, IndexScope::kSamples, &thresholds);
+          simulate_batch(family, s, points, threads, IndexScope::kSamples, &thresholds, kBatchLanes);
       int stopped = 0;
       for (size_t i = 0; i < points.size(); ++i) {
         SCOPED_TRACE(name + " member " + std::to_string(i) + " threads " + std::to_string(threads));
@@ -93,8 +94,9 @@ TEST(EarlyAbandoning, TheWidePathStopsTheSameMembersWithTheSameBounds) {
     const std::vector<Indices<double>> exact = simulate_batch(family, s, points, 1, IndexScope::kSamples);
     std::vector<double> thresholds;
     for (size_t i = 0; i < points.size(); ++i) thresholds.push_back(i % 3 == 0 ? 0.5 * exact[i].objective : kInf);
+    // One thread: two 16-lane chunks (tests/batch_rollout_test.cpp ChunkPlan).
     const std::vector<Indices<double>> wide =
-        simulate_batch(family, s, points, 2, IndexScope::kSamples, &thresholds, kWideBatchLanes);
+        simulate_batch(family, s, points, 1, IndexScope::kSamples, &thresholds, kWideBatchLanes);
     const std::vector<Indices<double>> narrow =
         simulate_batch(family, s, points, 2, IndexScope::kSamples, &thresholds, kBatchLanes);
     int stopped = 0;
