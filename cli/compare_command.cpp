@@ -466,8 +466,8 @@ void add_compare_command(CLI::App& app) {
                   "concurrent runs (worker processes), default: the number of cores; ignored under MPI");
   cmd->add_option("--runs-per-worker", opt->runs_per_worker,
                   "runs of one controller family per worker process, one thread each, their evaluations batched "
-                  "across SIMD lanes (default 16 on a CPU with AVX-512, else 8; 1: one run per process); changes the "
-                  "speed, never a result");
+                  "across SIMD lanes (default 16 on a CPU with AVX-512 unless AUVTUNE_LANES=4, else 8; 1: one run "
+                  "per process); changes the speed, never a result");
   cmd->add_option("--horizon", opt->horizon_s, "simulation horizon in seconds (default: the scenario's; --quick 5 unless --set gives it)");
   cmd->add_option("--out", opt->out_dir,
                   "output directory (default: a new runs/compare-<UTC time>); a non-empty one needs --resume or --force");

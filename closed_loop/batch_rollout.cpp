@@ -10,7 +10,8 @@
 
 // Lane widths. kWideBatchLanes = 16 (two zmm registers per value, AVX-512 only), measured
 // with a stand-alone timing of one 40 s chunk on a 2-core Xeon VM (AVX-512), bit-identical:
-// 16 lanes 1.5-2.0x the per-rollout rate of 4 lanes (SMC 1.6, STA 1.5, FSMC 1.7-1.9); 32
+// 16 lanes 1.4-2.0x the per-rollout rate of 4 lanes (SMC 1.6, STA 1.5, FSMC 1.7-1.9; 1.3-1.5x in
+// the Google Benchmark runs, BM_PopulationLanes); 32
 // lanes (four zmm per value) spill and lose most of it. kBatchLanes = 4 (one ymm register per
 // value): measured with
 // bench/rollout_benchmark.cpp BM_BatchChunk on the project's 2-core AMD EPYC (AVX2),

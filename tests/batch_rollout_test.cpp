@@ -260,21 +260,31 @@ TEST(BatchRollout, ChunkPlanPicksTheWidthThatFinishesFirst) {
   EXPECT_EQ(plan_text(plan_batch_chunks(8, 1, kWideBatchLanes, 1)), "4/4 4/4");
   EXPECT_EQ(plan_text(plan_batch_chunks(9, 1, kWideBatchLanes, 1)), "9/16");
   EXPECT_EQ(plan_text(plan_batch_chunks(1, 1, kWideBatchLanes, 2)), "1/2");  // a lone member stays on lanes
+  EXPECT_EQ(plan_text(plan_batch_chunks(9, 2, kWideBatchLanes, 1)), "4/4 4/4 1/1");  // 1.8 units, not 2.5
+  EXPECT_EQ(plan_text(plan_batch_chunks(34, 2, kWideBatchLanes, 1)), "16/16 16/16 2/2");
+  EXPECT_EQ(plan_text(plan_batch_chunks(48, 3, kWideBatchLanes, 1)), "16/16 16/16 16/16");
+  EXPECT_EQ(plan_text(plan_batch_chunks(24, 3, kWideBatchLanes, 1)), "4/4 4/4 4/4 4/4 4/4 4/4");
   EXPECT_EQ(plan_text(plan_batch_chunks(11, 2, kBatchLanes, 1)), "4/4 4/4 3/4");
   EXPECT_EQ(plan_text(plan_batch_chunks(5, 1, kBatchLanes, 1)), "4/4 1/1");
   for (int members = 0; members <= 70; ++members)
     for (int threads : {1, 2, 3})
-      for (int width : {kBatchLanes, kWideBatchLanes}) {
-        int next = 0;
-        for (const BatchChunk& c : plan_batch_chunks(members, threads, width, 1)) {
-          EXPECT_EQ(c.begin, next);
-          EXPECT_GE(c.count, 1);
-          EXPECT_LE(c.count, c.width);
-          EXPECT_LE(c.width, width);
-          next += c.count;
+      for (int width : {kBatchLanes, kWideBatchLanes})
+        for (int min_width : {1, 2}) {
+          int next = 0;
+          for (const BatchChunk& c : plan_batch_chunks(members, threads, width, min_width)) {
+            EXPECT_EQ(c.begin, next);
+            EXPECT_GE(c.count, 1);
+            EXPECT_LE(c.count, c.width);
+            EXPECT_LE(c.width, width);
+            EXPECT_GE(c.width, min_width);
+            EXPECT_TRUE(c.width == 1 || c.width == 2 || c.width == kBatchLanes || c.width == kWideBatchLanes);
+            if (c.width <= kBatchLanes) {
+              EXPECT_TRUE(c.width == min_width || c.count > c.width / 2) << "not the narrowest";
+            }
+            next += c.count;
+          }
+          EXPECT_EQ(next, members) << members << " members, " << threads << " threads, width " << width;
         }
-        EXPECT_EQ(next, members) << members << " members, " << threads << " threads, width " << width;
-      }
 }
 
 TEST(BatchRollout, LaneWidthsOtherThanTheAvailableOnesAreRejected) {
@@ -302,9 +312,9 @@ TEST(BatchRollout, LaneWidthsOtherThanTheAvailableOnesAreRejected) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'eight'"), std::string::npos) << e.what();
   }
-  if (before != nullptr) setenv("AUVTUNE_LANES", saved.c_str(), 1);
-  else unsetenv("AUVTUNE_LANES");
+  unsetenv("AUVTUNE_LANES");
   EXPECT_EQ(batch_lane_width(), wide_lanes_supported() ? kWideBatchLanes : kBatchLanes);
+  if (before != nullptr) setenv("AUVTUNE_LANES", saved.c_str(), 1);
 }
 
 TEST(BatchRollout, FsmcSampledCentroidReferenceModeMatches) {

@@ -318,7 +318,8 @@ TEST(Simulate, FailedRunLeavesNoTraceFile) {
 namespace {
 
 TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
-  const auvtune::testing::CliRun r = auvtune::testing::run("--version");
+  const auvtune::testing::CliRun r =
+      auvtune::testing::run_shell("env -u AUVTUNE_LANES " + std::string(AUVTUNE_BINARY) + " --version");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("auvtune 0.2.0"), std::string::npos) << r.output;
   // Which path: read independently from the kernel's CPU flags.
