@@ -122,15 +122,32 @@ std::vector<Eigen::VectorXd> population(ControllerFamily family, const Scenario&
   return out;
 }
 
+// One chunk of kN lanes as simulate_batch runs it in the sample scope: kN = kWideBatchLanes is
+// the AVX-512 kernel (skipped on other CPUs), any other width rollout_lanes<kN>.
+template <template <typename> class C, int kN>
+void run_chunk(const Scenario& s, const double* const* thetas, Indices<double>* out) {
+  if constexpr (kN == kWideBatchLanes) {
+#if AUVTUNE_WIDE_LANES
+    rollout_lanes_wide<C>(s, thetas, kN, out);
+#endif
+  } else {
+    rollout_lanes<kN, C>(s, thetas, kN, out);
+  }
+}
+
 template <template <typename> class C, int kN>
 void BM_BatchChunk(benchmark::State& state) {
+  if (kN == kWideBatchLanes && !wide_lanes_supported()) {
+    state.SkipWithError("this CPU has no AVX-512");
+    return;
+  }
   const Scenario s;  // 40 s
   const Eigen::VectorXd theta = theta_of(family_of<C>());
   const double* thetas[kN];
   for (int l = 0; l < kN; ++l) thetas[l] = theta.data();
   Indices<double> out[kN];
   for (auto _ : state) {
-    rollout_lanes<kN, C>(s, thetas, kN, out);
+    run_chunk<C, kN>(s, thetas, out);
     benchmark::DoNotOptimize(out[0].objective);
   }
   set_rates(state, static_cast<double>(state.iterations()) * kN, s.steps());
@@ -139,29 +156,12 @@ BENCHMARK_TEMPLATE(BM_BatchChunk, Smc, 4)->Name("BM_BatchChunk/smc/lanes:4")->Un
 BENCHMARK_TEMPLATE(BM_BatchChunk, Smc, 8)->Name("BM_BatchChunk/smc/lanes:8")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_BatchChunk, SuperTwisting, 4)->Name("BM_BatchChunk/sta/lanes:4")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_BatchChunk, SuperTwisting, 8)->Name("BM_BatchChunk/sta/lanes:8")->Unit(benchmark::kMillisecond);
-
 #if AUVTUNE_WIDE_LANES
-// The AVX-512 path: one chunk of 16 lanes (two zmm registers per value), sample scope.
-template <template <typename> class C>
-void BM_BatchChunkWide(benchmark::State& state) {
-  if (!wide_lanes_supported()) {
-    state.SkipWithError("this CPU has no AVX-512");
-    return;
-  }
-  const Scenario s;  // 40 s
-  const Eigen::VectorXd theta = theta_of(family_of<C>());
-  const double* thetas[kWideBatchLanes];
-  for (int l = 0; l < kWideBatchLanes; ++l) thetas[l] = theta.data();
-  Indices<double> out[kWideBatchLanes];
-  for (auto _ : state) {
-    rollout_lanes_wide<C>(s, thetas, kWideBatchLanes, out);
-    benchmark::DoNotOptimize(out[0].objective);
-  }
-  set_rates(state, static_cast<double>(state.iterations()) * kWideBatchLanes, s.steps());
-}
-BENCHMARK_TEMPLATE(BM_BatchChunkWide, Smc)->Name("BM_BatchChunk/smc/lanes:16")->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_BatchChunkWide, SuperTwisting)->Name("BM_BatchChunk/sta/lanes:16")->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_BatchChunkWide, Fsmc)->Name("BM_BatchChunk/fsmc/lanes:16")->Unit(benchmark::kMillisecond);
+// The AVX-512 path: two zmm registers per value.
+BENCHMARK_TEMPLATE(BM_BatchChunk, Smc, kWideBatchLanes)->Name("BM_BatchChunk/smc/lanes:16")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BatchChunk, SuperTwisting, kWideBatchLanes)
+    ->Name("BM_BatchChunk/sta/lanes:16")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_BatchChunk, Fsmc, kWideBatchLanes)->Name("BM_BatchChunk/fsmc/lanes:16")->Unit(benchmark::kMillisecond);
 #endif
 
 constexpr int kPopulation = 64;

@@ -3,6 +3,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
@@ -17,6 +20,14 @@ struct ProblemsOptions {
   std::string suite;  // empty: every suite
   bool json = false;
 };
+
+// The committed f_ref of each of the suite's instances that has one, as (instance, value).
+std::vector<std::pair<int, ReferenceValue>> reference_values(const Suite& suite, const Problem& p) {
+  std::vector<std::pair<int, ReferenceValue>> out;
+  for (int k = 1; k <= suite.instances; ++k)
+    if (const std::optional<ReferenceValue> v = find_reference_value(p.id, k)) out.emplace_back(k, *v);
+  return out;
+}
 
 nlohmann::json to_json(const Suite& suite, const Problem& p) {
   nlohmann::json j;
@@ -46,24 +57,19 @@ nlohmann::json to_json(const Suite& suite, const Problem& p) {
   // The committed f_ref of each instance that has one (suites/<suite>_reference.csv, the
   // problem as defined: no overrides), which fixes the tournament's targets.
   nlohmann::json refs = nlohmann::json::array();
-  for (int k = 1; k <= suite.instances; ++k) {
-    const std::optional<ReferenceValue> v = find_reference_value(p.id, k);
-    if (!v) continue;
-    refs.push_back({{"instance", k}, {"f_ref", v->f_ref}, {"status", v->provisional ? "provisional" : "final"},
-                    {"source", v->source}});
-  }
+  for (const auto& [k, v] : reference_values(suite, p))
+    refs.push_back({{"instance", k}, {"f_ref", v.f_ref}, {"status", v.provisional ? "provisional" : "final"},
+                    {"source", v.source}});
   j["reference_values"] = refs;
   return j;
 }
 
 // "f_ref for 15 of 15 instances (3 provisional)" for the text listing.
 std::string reference_coverage(const Suite& suite, const Problem& p) {
-  int found = 0, provisional = 0;
-  for (int k = 1; k <= suite.instances; ++k) {
-    const std::optional<ReferenceValue> v = find_reference_value(p.id, k);
-    found += v ? 1 : 0;
-    provisional += v && v->provisional ? 1 : 0;
-  }
+  const std::vector<std::pair<int, ReferenceValue>> found_values = reference_values(suite, p);
+  const int found = static_cast<int>(found_values.size());
+  int provisional = 0;
+  for (const auto& kv : found_values) provisional += kv.second.provisional ? 1 : 0;
   std::string text = "f_ref for " + std::to_string(found) + " of " + std::to_string(suite.instances) + " instances";
   if (provisional > 0) text += " (" + std::to_string(provisional) + " provisional)";
   return text;

@@ -129,8 +129,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   if (lane_width != kBatchLanes && !(lane_width == kWideBatchLanes && wide_lanes_supported()))
     throw std::invalid_argument("simulate_batch: lane width " + std::to_string(lane_width) + " is not available here (" +
                                 std::to_string(kBatchLanes) + (wide_lanes_supported() ? " or 16" : "") + ")");
-  // The wide path serves the sample scope (batch_rollout.hpp).
-  const int widest = scope == IndexScope::kSamples ? lane_width : kBatchLanes;
+  const int widest = wide_lanes_serve(scope) ? lane_width : kBatchLanes;
   for (const Eigen::VectorXd& theta : population) check_parameters(family, scenario, theta);
   if (abandon_above != nullptr && abandon_above->size() != population.size())
     throw std::invalid_argument("simulate_batch: " + std::to_string(abandon_above->size()) + " thresholds for " +

@@ -53,6 +53,10 @@ inline constexpr int kWideBatchLanes = 16;
 
 // Whether this build has the wide path and this CPU (and OS) can run it.
 bool wide_lanes_supported();
+// Which index scopes the wide path serves: the sample scope, what tuning asks for. The stage
+// scope runs on kBatchLanes (eight more AVX-512 kernels would grow the registry's
+// translation unit, already the slowest to compile, for what only reports use).
+constexpr bool wide_lanes_serve(IndexScope scope) { return scope == IndexScope::kSamples; }
 // The widest chunk simulate_batch uses by default: kWideBatchLanes where supported, else
 // kBatchLanes. The environment variable AUVTUNE_LANES=4 keeps the 4-lane path (for A/B
 // measurements on one machine); AUVTUNE_LANES=16 on a CPU without AVX-512, or any other
@@ -186,14 +190,10 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
 template <int N, template <typename> class Controller>
 void rollout_lanes(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
                    IndexScope scope = IndexScope::kSamples, const LaneInputs& inputs = {}) {
-  const bool extras = uses_loop_extras(scenario);
-  const LaneInputs& a = inputs;
-  if (scope == IndexScope::kStages) {
-    if (extras) return rollout_lanes_with<N, Controller, true, true>(scenario, theta, lanes_used, out, a);
-    return rollout_lanes_with<N, Controller, false, true>(scenario, theta, lanes_used, out, a);
-  }
-  if (extras) return rollout_lanes_with<N, Controller, true, false>(scenario, theta, lanes_used, out, a);
-  rollout_lanes_with<N, Controller, false, false>(scenario, theta, lanes_used, out, a);
+  with_loop_switches(scenario, scope, [&](auto extras, auto stages) {
+    rollout_lanes_with<N, Controller, decltype(extras)::value, decltype(stages)::value>(scenario, theta, lanes_used,
+                                                                                        out, inputs);
+  });
 }
 
 #if AUVTUNE_WIDE_LANES
@@ -209,13 +209,13 @@ AUVTUNE_WIDE_TARGET AUVTUNE_FLATTEN void rollout_wide_with(const Scenario& scena
   rollout_lanes_with<kWideBatchLanes, Controller, kExtras, false>(scenario, theta, lanes_used, out, inputs);
 }
 
-// The wide path serves the sample scope only (what tuning asks for); simulate_batch runs
-// kStages on 4 lanes.
+// The wide path in the sample scope (wide_lanes_serve).
 template <template <typename> class Controller>
 void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
                         const LaneInputs& inputs = {}) {
-  if (uses_loop_extras(scenario)) return rollout_wide_with<Controller, true>(scenario, theta, lanes_used, out, inputs);
-  rollout_wide_with<Controller, false>(scenario, theta, lanes_used, out, inputs);
+  with_loop_switches(scenario, IndexScope::kSamples, [&](auto extras, auto) {
+    rollout_wide_with<Controller, decltype(extras)::value>(scenario, theta, lanes_used, out, inputs);
+  });
 }
 #endif
 

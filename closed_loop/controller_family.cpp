@@ -21,7 +21,7 @@ template <template <typename> class Law>
 void simulate_law_lanes(const Scenario& scenario, const double* const* theta, int count, int width,
                         IndexScope scope, Indices<double>* out, const LaneInputs& inputs) {
 #if AUVTUNE_WIDE_LANES
-  if (width == kWideBatchLanes && scope == IndexScope::kSamples)  // only where wide_lanes_supported()
+  if (width == kWideBatchLanes && wide_lanes_serve(scope))  // simulate_batch plans it only where wide_lanes_supported()
     return rollout_lanes_wide<Law>(scenario, theta, count, out, inputs);
 #endif
   if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope, inputs);

@@ -41,6 +41,17 @@ inline bool uses_loop_extras(const Scenario& s) {
   return s.measurement.active() || (s.mode == ControllerMode::kSampled && s.control_period_steps() > 1);
 }
 
+// The one place that maps a scenario and an index scope to the loop's two compile-time
+// switches: calls run(extras, stages) with std::true_type / std::false_type for
+// kExtras = uses_loop_extras(scenario) and kStages = (scope == IndexScope::kStages), and
+// returns what it returns. The scalar and the lane rollouts dispatch through it.
+template <typename Run>
+decltype(auto) with_loop_switches(const Scenario& scenario, IndexScope scope, Run&& run) {
+  const bool stages = scope == IndexScope::kStages;
+  if (uses_loop_extras(scenario)) return stages ? run(std::true_type{}, std::true_type{}) : run(std::true_type{}, std::false_type{});
+  return stages ? run(std::false_type{}, std::true_type{}) : run(std::false_type{}, std::false_type{});
+}
+
 // E(t_n) (docs/model.md (M13)): level · n(t_n), per channel or one draw shared by all three.
 // It depends on the scenario and n only, so a batch of rollouts can compute it once
 // (simulate_batch) and hand every chunk the table.
@@ -405,13 +416,10 @@ Indices<S> rollout_with(const Scenario& scenario, const S* theta, const SampleSi
 template <typename S, template <typename> class Controller>
 Indices<S> rollout_to(const Scenario& scenario, const S* theta, const SampleSink* sink, int trace_every = 1,
                       IndexScope scope = IndexScope::kSamples) {
-  const bool extras = uses_loop_extras(scenario);
-  if (scope == IndexScope::kStages) {
-    if (extras) return rollout_with<S, Controller, true, true>(scenario, theta, sink, trace_every);
-    return rollout_with<S, Controller, false, true>(scenario, theta, sink, trace_every);
-  }
-  if (extras) return rollout_with<S, Controller, true, false>(scenario, theta, sink, trace_every);
-  return rollout_with<S, Controller, false, false>(scenario, theta, sink, trace_every);
+  return with_loop_switches(scenario, scope, [&](auto extras, auto stages) {
+    return rollout_with<S, Controller, decltype(extras)::value, decltype(stages)::value>(scenario, theta, sink,
+                                                                                         trace_every);
+  });
 }
 
 // The same, with the samples (if asked for) kept in `trace`.
