@@ -6,6 +6,7 @@
 #include <utility>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 
 // Lane widths. kWideBatchLanes = 16 (two zmm registers per value, AVX-512 only), measured
@@ -137,8 +138,15 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   const int members = static_cast<int>(population.size());
   std::vector<Indices<double>> out(population.size());
   const int min_width = abandon_above != nullptr ? 2 : 1;
-  const std::vector<BatchChunk> chunks =
-      has_lanes_path(family) ? plan_batch_chunks(members, threads, widest, min_width) : std::vector<BatchChunk>{};
+  // The plan's cost model takes each thread for a core. With more threads than cores (which
+  // then share the cores) it would cut the population into more, narrower chunks than the
+  // cores can use, at a lower rate per lane; so it plans for the cores there are. Which chunk
+  // a member runs in never changes its result.
+  const unsigned cores = std::thread::hardware_concurrency();  // 0: unknown
+  const int plan_threads = cores > 0 ? std::min(threads, static_cast<int>(cores)) : threads;
+  const std::vector<BatchChunk> chunks = has_lanes_path(family)
+                                             ? plan_batch_chunks(members, plan_threads, widest, min_width)
+                                             : std::vector<BatchChunk>{};
   const int units = has_lanes_path(family) ? static_cast<int>(chunks.size()) : members;
   // E(t_n) depends on the scenario and n only: with more than one chunk, computed once here
   // (the same values each chunk would compute; measured: the draws and the current's

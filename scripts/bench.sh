@@ -46,8 +46,11 @@ fi
 mkdir -p "$out"
 for b in "${benchmarks[@]}"; do
   echo "== $b" >&2
+  # Repetitions in random order across the benchmarks: a burst of load on a shared machine
+  # then spreads over all of them instead of taking several repetitions of one.
   args=(--benchmark_out="$out/$b.json" --benchmark_out_format=json
-        --benchmark_repetitions="$repetitions" --benchmark_display_aggregates_only=true)
+        --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true
+        --benchmark_display_aggregates_only=true)
   [ -n "$filter" ] && args+=(--benchmark_filter="$filter")
   "build/$b" "${args[@]}"
 done

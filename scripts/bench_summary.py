@@ -36,7 +36,9 @@ def load(path):
     with open(path) as f:
         doc = json.load(f)
     runs = {}
-    for b in doc.get("benchmarks", []):
+    # In registration order (bench.sh runs the repetitions interleaved in random order).
+    order = lambda b: (b.get("family_index", 0), b.get("per_family_instance_index", 0))
+    for b in sorted(doc.get("benchmarks", []), key=order):
         if b.get("run_type", "iteration") != "iteration":
             continue  # aggregates are recomputed here from the repetitions
         if b.get("error_occurred"):

@@ -31,7 +31,7 @@ cd "$(dirname "$0")/.."
 case "${1:-}" in
   reproduction) build/auvtune reproduce --out results/reproduction --force --threads 2 --seed 1 ;;
   compare) build/auvtune compare --controllers smc,sta,fsmc,pid --out results/compare --force ;;
-  bench) bash scripts/bench.sh --out results/bench --force --no-build ;;
+  bench) bash scripts/bench.sh --out results/bench --force --no-build --repetitions 9 ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
   python) bash scripts/python_compare.sh --out results/python --force ;;
   fronts) build/auvtune front --controller smc --objectives itae,effort --tuner nsga2 --budget 2000 --seed 1 \
