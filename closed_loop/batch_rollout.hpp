@@ -220,7 +220,8 @@ void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, in
 #endif
 
 // Rollouts of a whole population for one controller family, bit-identical per member to
-// simulate(family, scenario, population[i]). Chunks as plan_batch_chunks() cuts them, with
+// simulate(family, scenario, population[i]). Chunks as plan_batch_chunks() cuts them for
+// min(threads, std::thread::hardware_concurrency()) threads, with
 // `lane_width` lanes at most (0: the default, batch_lane_width(); else kBatchLanes or, where
 // supported, kWideBatchLanes — anything else is an std::invalid_argument; the stage scope
 // always runs on kBatchLanes), the tail in the narrowest chunk (4, 2 lanes, or the scalar

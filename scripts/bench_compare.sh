@@ -5,15 +5,16 @@
 #
 #   scripts/bench_compare.sh BASELINE.json NEW.json [--threshold FRACTION] [--alpha P]
 #   scripts/bench_compare.sh NAME            # results/bench/NAME.json vs a fresh run of
-#                                            # build/NAME (5 repetitions) in a temp file
+#                                            # build/NAME (9 repetitions, as the baseline) in a temp file
 #
 # A benchmark counts as a significant slowdown when compare.py's Mann-Whitney U test over
 # the repetitions rejects "same distribution" (p < alpha, default 0.05) AND its median time grew by
 # more than the threshold (default 0.10 = +10 %); real time for UseRealTime benchmarks,
 # CPU time for the others. Exit 1 lists them; exit 0 otherwise. With 3 repetitions per
 # side the two-sided U test cannot go below p = 0.1, so nothing could ever be flagged:
-# scripts/bench.sh records 5 repetitions (smallest p = 0.008 for 5 vs 5); compare.py
-# recommends 9+ and prints a warning below that.
+# scripts/bench.sh records 5 repetitions by default (smallest p = 0.008 for 5 vs 5), the
+# committed baseline 9, and the fresh run here 9 too (compare.py takes the median change
+# over as many repetitions as the shorter side has, and recommends 9+).
 #
 # compare.py imports scipy and numpy: they come from Debian (python3-scipy, python3-numpy,
 # installed by scripts/setup.sh) for /usr/bin/python3, which is used explicitly so that a
@@ -42,8 +43,8 @@ if [ ${#positional[@]} -eq 1 ]; then
   baseline="results/bench/$name.json"
   tmp="$(mktemp --suffix=.json)"
   trap 'rm -f "$tmp"' EXIT
-  "build/$name" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=5 \
-    --benchmark_display_aggregates_only=true >&2
+  "build/$name" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=9 \
+    --benchmark_enable_random_interleaving=true --benchmark_display_aggregates_only=true >&2
   fresh="$tmp"
 elif [ ${#positional[@]} -eq 2 ]; then
   baseline="${positional[0]}"
