@@ -98,6 +98,13 @@ bool cpu_has_wide_lanes() {
 #endif
 }
 
+// Hardware threads (0: unknown). glibc reads the count from /sys on every call, and the
+// count is fixed for the process, so it is read once.
+unsigned hardware_threads() {
+  static const unsigned count = std::thread::hardware_concurrency();
+  return count;
+}
+
 }  // namespace
 
 bool has_lanes_path(ControllerFamily family) { return family->simulate_lanes != nullptr; }
@@ -142,7 +149,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   // then share the cores) it would cut the population into more, narrower chunks than the
   // cores can use, at a lower rate per lane; so it plans for the cores there are. Which chunk
   // a member runs in never changes its result.
-  const unsigned cores = std::thread::hardware_concurrency();  // 0: unknown
+  const unsigned cores = hardware_threads();  // 0: unknown
   const int plan_threads = cores > 0 ? std::min(threads, static_cast<int>(cores)) : threads;
   const std::vector<BatchChunk> chunks = has_lanes_path(family)
                                              ? plan_batch_chunks(members, plan_threads, widest, min_width)
