@@ -6,6 +6,8 @@
 #   scripts/refresh_reference.sh reproduction   # auvtune reproduce → results/reproduction
 #   scripts/refresh_reference.sh compare        # the reference tournament → results/compare
 #   scripts/refresh_reference.sh bench          # scripts/bench.sh → results/bench (benchmark JSON + summary.md)
+#   scripts/refresh_reference.sh tournament_timing  # bench/tournament_timing.sh → results/tournament_timing (timing.md,
+#                                               # the tournament's compare.md and wall/sessions.csv; ~8 min on 2 cores)
 #   scripts/refresh_reference.sh tuners_smc     # scripts/tuners_on_smc.sh → results/tuners_smc
 #   scripts/refresh_reference.sh python         # scripts/python_compare.sh → results/python
 #   scripts/refresh_reference.sh fronts         # auvtune front (SMC, itae,effort, nsga2) → results/fronts
@@ -32,6 +34,15 @@ case "${1:-}" in
   reproduction) build/auvtune reproduce --out results/reproduction --force --threads 2 --seed 1 ;;
   compare) build/auvtune compare --controllers smc,sta,fsmc,pid --out results/compare --force ;;
   bench) bash scripts/bench.sh --out results/bench --force --no-build --repetitions 9 ;;
+  tournament_timing)  # timed in a scratch directory; kept: what results/tournament_timing/README.md lists
+    stage=runs/tournament-timing-remake
+    rm -rf "$stage"
+    bash bench/tournament_timing.sh "$stage"
+    mkdir -p results/tournament_timing/tournament/wall
+    cp "$stage/timing.md" results/tournament_timing/
+    cp "$stage/tournament/compare.md" results/tournament_timing/tournament/
+    cp "$stage/tournament/wall/sessions.csv" results/tournament_timing/tournament/wall/
+    rm -rf "$stage" ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
   python) bash scripts/python_compare.sh --out results/python --force ;;
   fronts) build/auvtune front --controller smc --objectives itae,effort --tuner nsga2 --budget 2000 --seed 1 \
@@ -117,5 +128,5 @@ print(s["problem"], s["instance"], s["tuner"], s["budget"], s["seed"])' "$dir/su
         done ;;
     esac
     mv "$tmp" "$file" ;;
-  *) echo "refresh_reference.sh: unknown mode '${1:-}'" >&2; sed -n '2,25p' "$0" >&2; exit 2 ;;
+  *) echo "refresh_reference.sh: unknown mode '${1:-}'" >&2; sed -n '2,27p' "$0" >&2; exit 2 ;;
 esac
