@@ -34,15 +34,16 @@ case "${1:-}" in
   reproduction) build/auvtune reproduce --out results/reproduction --force --threads 2 --seed 1 ;;
   compare) build/auvtune compare --controllers smc,sta,fsmc,pid --out results/compare --force ;;
   bench) bash scripts/bench.sh --out results/bench --force --no-build --repetitions 9 ;;
-  tournament_timing)  # timed in a scratch directory; kept: what results/tournament_timing/README.md lists
-    stage=runs/tournament-timing-remake
-    rm -rf "$stage"
+  tournament_timing)  # timed in a scratch directory; kept: what results/tournament_timing/README.md lists,
+                      # assembled beside the committed folder and moved over it only when complete
+    stage=runs/tournament-timing-remake new=results/tournament_timing.new
+    rm -rf "$stage" "$new"
     bash bench/tournament_timing.sh "$stage"
-    mkdir -p results/tournament_timing/tournament/wall
-    cp "$stage/timing.md" results/tournament_timing/
-    cp "$stage/tournament/compare.md" results/tournament_timing/tournament/
-    cp "$stage/tournament/wall/sessions.csv" results/tournament_timing/tournament/wall/
-    rm -rf "$stage" ;;
+    mkdir -p "$new/tournament/wall"
+    cp results/tournament_timing/README.md "$stage/timing.md" "$new/"
+    cp "$stage/tournament/compare.md" "$new/tournament/"
+    cp "$stage/tournament/wall/sessions.csv" "$new/tournament/wall/"
+    rm -rf results/tournament_timing && mv "$new" results/tournament_timing && rm -rf "$stage" ;;
   tuners_smc) bash scripts/tuners_on_smc.sh --out results/tuners_smc --force ;;
   python) bash scripts/python_compare.sh --out results/python --force ;;
   fronts) build/auvtune front --controller smc --objectives itae,effort --tuner nsga2 --budget 2000 --seed 1 \
