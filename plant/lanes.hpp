@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -290,7 +291,12 @@ inline Lanes<N> sqrt(const Lanes<N>& a) {
 }
 
 // The lane form of scalar_math.hpp's is_finite (a mask, not a bool): finite iff the
-// exponent field is not all ones, exactly std::isfinite.
+// exponent field is not all ones, exactly std::isfinite. Written as integer arithmetic,
+// not as a comparison: e = bits & exponent mask lies in [0, mask], and e − mask is negative
+// (its arithmetic shift by 63 all ones) iff e < mask. GCC 12 turns a 512-bit vector
+// comparison whose result is kept as a mask (not consumed by a blend) into one scalar
+// compare per lane; this check, once per state value and step, was a fifth of the 16-lane
+// SMC kernel's time.
 template <int N>
 inline LaneMask<N> is_finite(const Lanes<N>& a) {
   LaneMask<N> r;
@@ -300,10 +306,34 @@ inline LaneMask<N> is_finite(const Lanes<N>& a) {
     } else {
       using I = typename LaneMask<N>::Chunk;
       const I exponent = I{} + 0x7ff0000000000000LL;
-      r.c[k] = (reinterpret_cast<I>(a.c[k]) & exponent) != exponent;
+      r.c[k] = ((reinterpret_cast<I>(a.c[k]) & exponent) - exponent) >> 63;
     }
   }
   return r;
+}
+
+// Whether every lane's |x| is below kSinCosNoReductionBound (NaN: no), for sin_cos_kernel
+// (plant/scalar_math.hpp). For x ≥ 0 the order of the bit patterns as integers is the order
+// of the values, with NaN and ∞ above every finite value; so |x| < bound iff
+// bits(|x|) − bits(bound) is negative, integer arithmetic as in is_finite.
+template <int N>
+inline bool below_reduction_bound(const Lanes<N>& x) {
+  if constexpr (Lanes<N>::kW == 1) {
+    for (int k = 0; k < Lanes<N>::kK; ++k)
+      if (!below_reduction_bound(x.c[k])) return false;
+    return true;
+  } else {
+    using I = typename LaneMask<N>::Chunk;
+    const std::int64_t bound_bits = std::bit_cast<std::int64_t>(kSinCosNoReductionBound);
+    I below = I{} - 1;
+    for (int k = 0; k < Lanes<N>::kK; ++k) {
+      const I magnitude = reinterpret_cast<I>(x.c[k]) & (I{} + 0x7fffffffffffffffLL);
+      below = below & ((magnitude - bound_bits) >> 63);
+    }
+    std::int64_t all = -1;
+    for (int l = 0; l < Lanes<N>::kW; ++l) all &= below[l];
+    return all != 0;
+  }
 }
 
 // ---- lane access ----------------------------------------------------------------------

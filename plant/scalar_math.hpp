@@ -58,10 +58,13 @@ inline void sin_cos_polynomials(const S& r, S* sin_r, S* cos_r) {
 
 // Below this |x| the reduction by π/2 is the identity: k = round(x·2/π) = 0, so r = x, the
 // quadrant is 0 and the result is the polynomials of x, bit for bit ((1 − 0)·p + 0·q = p for
-// finite p, q). The scalar double path branches on it to skip the reduction's dependent
-// chain (ψ stays near 0.3 rad in the nominal scenario, so every ψ evaluation of the rollout
-// takes it); the lanes compute the full reduction, with the same bits.
+// finite p, q ≠ −0). sin_cos_kernel branches on it to skip the reduction's dependent chain
+// (ψ stays near 0.3 rad in the nominal scenario, so nearly every ψ evaluation takes it): a
+// double when it is below, a lane pack when every lane is (plant/lanes.hpp overloads
+// below_reduction_bound). A pack with some lane beyond it takes the full reduction, whose
+// bits are the polynomials' on the other lanes too, except sin(−0) = +0 there.
 inline constexpr double kSinCosNoReductionBound = 0.78;  // < π/4 and x·2/π < 0.5
+inline bool below_reduction_bound(double x) { return std::abs(x) < kSinCosNoReductionBound; }
 
 // sin and cos of x for double-like S. Cody–Waite reduction by π/2 (fdlibm's three-part
 // constant), then fdlibm's minimax polynomials on [−π/4, π/4]. Accurate to about 1 ulp
@@ -86,15 +89,13 @@ inline void sin_cos_reduced(const S& x, S* sin_x, S* cos_x) {
   *cos_x = sign_b * ((S(1.0) - a) * cos_r - a * sin_r);
 }
 
-// The same bits as sin_cos_reduced; for S = double without the reduction where it is the
-// identity (kSinCosNoReductionBound).
+// The same bits as sin_cos_reduced, without the reduction where it is the identity
+// (kSinCosNoReductionBound; below_reduction_bound is found by ADL for lane packs).
 template <typename S>
 inline void sin_cos_kernel(const S& x, S* sin_x, S* cos_x) {
-  if constexpr (std::is_same_v<S, double>) {
-    if (std::abs(x) < kSinCosNoReductionBound) {
-      sin_cos_polynomials(x, sin_x, cos_x);
-      return;
-    }
+  if (below_reduction_bound(x)) {
+    sin_cos_polynomials(x, sin_x, cos_x);
+    return;
   }
   sin_cos_reduced(x, sin_x, cos_x);
 }

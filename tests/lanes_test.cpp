@@ -89,6 +89,7 @@ TEST(Lanes, EveryOperationMatchesDoubleBitForBit) {
   check_all<3>();
   check_all<4>();
   check_all<8>();
+  check_all<16>();  // chunks of 8 (one zmm register in the AVX-512 kernel)
 }
 
 TEST(Lanes, SinCosKernelMatchesTheScalarKernelPerLane) {
@@ -104,6 +105,47 @@ TEST(Lanes, SinCosKernelMatchesTheScalarKernelPerLane) {
       EXPECT_EQ(bits(c[l]), bits(cc)) << x[l];
     }
   }
+}
+
+// sin_cos_kernel skips the reduction for a pack only when every lane is below the bound:
+// all-below packs (with ±0 and the largest value below), packs that straddle it, and packs
+// with a non-finite lane give each lane the scalar kernel's bits (sin(−0) = −0 included
+// where the whole pack is below).
+template <int N>
+void check_reduction_edges() {
+  const double below = std::nextafter(kSinCosNoReductionBound, 0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::vector<double>> packs = {
+      {-0.0, 0.0, below, -below, 0.3, -0.3, 1e-310, 0.77},
+      {0.3, kSinCosNoReductionBound, 0.2, 0.1, -0.3, 0.5, 0.6, 0.7},
+      {0.3, 0.2, 0.1, 0.0, -0.3, 0.5, 0.6, -kSinCosNoReductionBound},
+      {0.3, std::numeric_limits<double>::quiet_NaN(), 0.2, 0.1, 0.4, 0.5, 0.6, 0.7},
+      {0.3, 0.2, 0.1, 0.0, -inf, 0.5, 0.6, 0.7},
+      {2.0, -3.0, 20.0, 0.3, 1.5, -0.9, 0.79, 5.0}};
+  for (const std::vector<double>& values : packs) {
+    Lanes<N> x(0.0);
+    for (int l = 0; l < N; ++l) x.set(l, values[static_cast<size_t>(l) % values.size()]);
+    bool every_lane_below = true;
+    for (int l = 0; l < N; ++l) every_lane_below = every_lane_below && std::abs(x[l]) < kSinCosNoReductionBound;
+    EXPECT_EQ(below_reduction_bound(x), every_lane_below) << "N=" << N << " first lane " << x[0];
+    Lanes<N> s, c;
+    sin_cos(x, &s, &c);
+    for (int l = 0; l < N; ++l) {
+      if (x[l] == 0.0 && !every_lane_below) continue;  // the full reduction's sin(−0) is +0
+      double ss, cc;
+      sin_cos(x[l], &ss, &cc);
+      EXPECT_EQ(bits(s[l]), bits(ss)) << "N=" << N << " lane " << l << " x=" << x[l];
+      EXPECT_EQ(bits(c[l]), bits(cc)) << "N=" << N << " lane " << l << " x=" << x[l];
+    }
+  }
+}
+
+TEST(Lanes, SinCosSkipsTheReductionOnlyWhenEveryLaneIsBelowTheBound) {
+  check_reduction_edges<1>();
+  check_reduction_edges<2>();
+  check_reduction_edges<4>();
+  check_reduction_edges<8>();
+  check_reduction_edges<16>();
 }
 
 TEST(Lanes, MaskHelpers) {
