@@ -123,12 +123,12 @@ Indices<double> lane_indices(const Indices<Lanes<N>>& r, int l) {
 // lane has ended; a lane that does not abandon gets the bits of the full rollout.
 inline constexpr long kAbandonCheckSteps = 50;
 
-template <int N, template <typename> class Controller, bool kExtras, bool kStages>
+template <int N, template <typename> class Controller, bool kExtras, bool kStages, bool kIntegrateStates = true>
 AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* const* theta, int lanes_used,
                                                  Indices<double>* out, const LaneInputs& inputs) {
   const double* abandon_above = inputs.abandon_above;
   using L = Lanes<N>;
-  using Loop = ClosedLoop<L, Controller, kExtras>;
+  using Loop = ClosedLoop<L, Controller, kExtras, kIntegrateStates>;
   using State = typename Loop::State;
   using Mask = LaneMask<N>;
   constexpr int kParameters = Controller<double>::kParameters;
@@ -202,19 +202,31 @@ void rollout_lanes(const Scenario& scenario, const double* const* theta, int lan
 // code and nothing else is (no template shared with other callers is compiled for it). In
 // the sanitizer build (AUVTUNE_NO_FLATTEN) the kernel stays out of line and is generic
 // x86-64-v3 code on 64-byte vectors: the same bits, not the AVX-512 instructions.
-template <template <typename> class Controller, bool kExtras>
+template <template <typename> class Controller, bool kExtras, bool kIntegrateStates>
 AUVTUNE_WIDE_TARGET AUVTUNE_FLATTEN void rollout_wide_with(const Scenario& scenario, const double* const* theta,
                                                            int lanes_used, Indices<double>* out,
                                                            const LaneInputs& inputs) {
-  rollout_lanes_with<kWideBatchLanes, Controller, kExtras, false>(scenario, theta, lanes_used, out, inputs);
+  rollout_lanes_with<kWideBatchLanes, Controller, kExtras, false, kIntegrateStates>(scenario, theta, lanes_used, out,
+                                                                                   inputs);
 }
 
-// The wide path in the sample scope (wide_lanes_serve).
+// The wide path in the sample scope (wide_lanes_serve). Without the loop's extras and with
+// states that do not move (controller_states_constant: SMC on the proportional surface), the
+// kernel holds them instead of integrating them: measured on the 2-core EPYC, a 16-lane SMC
+// chunk 0.70 -> 0.60 ms per rollout, the same bits (the 4-lane and scalar paths, not
+// register-bound, gained nothing, so they integrate them as before).
 template <template <typename> class Controller>
 void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,
                         const LaneInputs& inputs = {}) {
   with_loop_switches(scenario, IndexScope::kSamples, [&](auto extras, auto) {
-    rollout_wide_with<Controller, decltype(extras)::value>(scenario, theta, lanes_used, out, inputs);
+    constexpr bool kExtras = decltype(extras)::value;
+    if constexpr (!kExtras && kMayHoldStates<Controller>) {
+      if (controller_states_constant<Controller>(scenario)) {
+        rollout_wide_with<Controller, false, false>(scenario, theta, lanes_used, out, inputs);
+        return;
+      }
+    }
+    rollout_wide_with<Controller, kExtras, true>(scenario, theta, lanes_used, out, inputs);
   });
 }
 #endif

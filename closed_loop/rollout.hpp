@@ -2,6 +2,8 @@
 // accumulated at the samples t_n = n·h, n = 0..N. Written once for every scalar type.
 #pragma once
 
+#include <array>
+#include <concepts>
 #include <functional>
 #include <type_traits>
 #include <vector>
@@ -68,18 +70,38 @@ struct LaneInputs {
   const Vec3<double>* disturbance_table = nullptr;  // E(t_n), n = 0..N−1 (process_disturbance), or null
 };
 
+// Whether Controller's ODE states keep their initial values on this scenario: their rate is
+// identically +0 (SMC's ∫e on the proportional surface). A law says so with an optional
+// `static bool states_constant(const ControllerSettings&)`; without it, never. Then RK4 leaves
+// them at their initial values bit for bit (x + h·(+0) = x for the +0 they start at), so a
+// loop may hold them instead of integrating them (ClosedLoop's kIntegrateStates = false).
+template <template <typename> class Controller>
+inline constexpr bool kMayHoldStates =
+    Controller<double>::kStates > 0 &&
+    requires(const ControllerSettings& settings) { { Controller<double>::states_constant(settings) } -> std::convertible_to<bool>; };
+template <template <typename> class Controller>
+bool controller_states_constant(const Scenario& scenario) {
+  if constexpr (kMayHoldStates<Controller>) return Controller<double>::states_constant(scenario.controller_settings());
+  else return false;
+}
+
 // What ClosedLoop::advance is handed when no index wants the RK4 stages.
 struct NoStageIndices {
   static constexpr bool kStages = false;
 };
 
-// The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)].
-template <typename S, template <typename> class Controller, bool kExtras = true>
+// The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)]. With
+// kIntegrateStates = false (only where controller_states_constant holds), x = [ζ, ν] and the
+// controller is handed its initial states at every evaluation instead: the same values,
+// without the RK4 work and the registers of states that do not move (the 16-lane kernel is
+// register-bound).
+template <typename S, template <typename> class Controller, bool kExtras = true, bool kIntegrateStates = true>
 class ClosedLoop {
  public:
   using Ctrl = Controller<S>;
   static constexpr int kStates = Ctrl::kStates;
-  static constexpr int kDim = 6 + kStates;
+  static constexpr int kOdeStates = kIntegrateStates ? kStates : 0;  // the states x holds
+  static constexpr int kDim = 6 + kOdeStates;
   using State = Eigen::Matrix<S, kDim, 1>;
   using Law = LawOutput<S, kStates>;
   // Sharing M⁻¹(−Cν − Dν) between law and plant (share_unforced_): -9 % instructions per
@@ -105,7 +127,9 @@ class ClosedLoop {
         saturates_(scenario.disturbance.tau_max[0] > 0.0 || scenario.disturbance.tau_max[1] > 0.0 ||
                    scenario.disturbance.tau_max[2] > 0.0),
         share_unforced_(kMayShareUnforced && !measurement_on_ && scenario.disturbance.current_speed_mps == 0.0 &&
-                        same_bits(scenario.simulated_plant(), scenario.controller_model)) {}
+                        same_bits(scenario.simulated_plant(), scenario.controller_model)) {
+    if constexpr (!kIntegrateStates) controller_.initial_states(held_states_.data());
+  }
 
   State initial_state() const {
     State x;
@@ -113,8 +137,13 @@ class ClosedLoop {
       x[i] = S(scenario_.pose0[i]);
       x[3 + i] = S(scenario_.nu0[i]);
     }
-    controller_.initial_states(x.data() + 6);
+    if constexpr (kIntegrateStates) controller_.initial_states(x.data() + 6);
     return x;
+  }
+  // The controller states at state x: x's, or the held ones.
+  const S* controller_states(const State& x) const {
+    if constexpr (kIntegrateStates) return x.data() + 6;
+    else return held_states_.data();
   }
 
   // What the controller is fed at step n: the true point, or with measurement noise the
@@ -171,7 +200,7 @@ class ClosedLoop {
       xdot[i] = pose_rate[i];
       xdot[3 + i] = nu_dot[i];
     }
-    for (int i = 0; i < kStates; ++i) xdot[6 + i] = law.state_rate[i];
+    for (int i = 0; i < kOdeStates; ++i) xdot[6 + i] = law.state_rate[i];
     return xdot;
   }
 
@@ -194,11 +223,11 @@ class ClosedLoop {
     if (!kExtras || period_steps_ == 1 || n % period_steps_ == 0) {
       if (kExtras && measurement_on_) {
         const ControlPoint<S> fed = measured(out.point, n);
-        controller_.begin_step(fed, x.data() + 6);
-        controller_.law(fed, x.data() + 6, &out.law);
+        controller_.begin_step(fed, controller_states(x));
+        controller_.law(fed, controller_states(x), &out.law);
       } else {  // no copy of the point on the default path
-        controller_.begin_step(out.point, x.data() + 6);
-        controller_.law(out.point, x.data() + 6, &out.law);
+        controller_.begin_step(out.point, controller_states(x));
+        controller_.law(out.point, controller_states(x), &out.law);
       }
       if (kExtras && period_steps_ > 1) held_law_ = out.law;
     } else {
@@ -231,8 +260,8 @@ class ClosedLoop {
         return derivative(ps, at_n.law, e_dist);
       }
       Law ls;
-      if (kExtras && measurement_on_) controller_.law(measured(ps, n), xs.data() + 6, &ls);
-      else controller_.law(ps, xs.data() + 6, &ls);
+      if (kExtras && measurement_on_) controller_.law(measured(ps, n), controller_states(xs), &ls);
+      else controller_.law(ps, controller_states(xs), &ls);
       if constexpr (Accumulator::kStages) acc->stage(applied(ls.tau_body), stage_weight(stage));
       return derivative(ps, ls, e_dist);
     };
@@ -273,6 +302,7 @@ class ClosedLoop {
   bool saturates_;       // some τ_max,i > 0
   bool share_unforced_;  // point() computes M⁻¹(−Cν − Dν) once for the law and the plant
   Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
+  std::array<S, kIntegrateStates ? 0 : kStates> held_states_;  // the constant states (kIntegrateStates = false)
 };
 
 // Accumulates the indices of docs/indices.md sample by sample; with kStages also the

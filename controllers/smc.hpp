@@ -24,8 +24,9 @@ class Smc {
     const PaperBounds& b = paper_bounds("SMC-PSO");
     return ParameterSpec{b.names, b.lower, b.upper};
   }
-  // ∫e for the integral surface; with the proportional surface its rate is 0.
+  // ∫e for the integral surface; with the proportional surface its rate is +0 and it stays 0.
   static constexpr int kStates = 3;
+  static bool states_constant(const ControllerSettings& settings) { return settings.surface == SurfaceKind::kProportional; }
 
   Smc(const ControllerSettings& settings, const S* theta)
       : model_(settings.model), surface_(settings.surface), boundary_layer_(settings.boundary_layer) {

@@ -22,6 +22,7 @@
 #include "closed_loop/controller_family.hpp"
 #include "objectives/auv_objective.hpp"
 #include "closed_loop/batch_rollout.hpp"
+#include "closed_loop/registered_laws.hpp"
 
 namespace auvtune {
 namespace {
@@ -242,6 +243,35 @@ TEST(BatchRollout, WideLanesMatchOnTheRealisticPathsForEveryFamily) {
         expect_identical(simulate(family, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
                          family_name(family) + (extras ? " with extras" : "") + " member " + std::to_string(m));
     }
+  }
+}
+
+// SMC's ∫e does not move on the proportional surface, so the wide kernel holds it instead of
+// integrating it; on the integral surface it integrates it. Both against simulate(), which
+// always integrates it; the other families never hold their states.
+TEST(BatchRollout, WideLanesHoldSmcStatesOnlyOnTheProportionalSurface) {
+  const ControllerFamily smc = parse_family("smc");
+  Scenario s = short_disturbed(ControllerMode::kContinuous);
+  EXPECT_TRUE(controller_states_constant<Smc>(s));
+  EXPECT_FALSE(controller_states_constant<SuperTwisting>(s));
+  EXPECT_FALSE(controller_states_constant<Pid>(s));
+  EXPECT_FALSE(controller_states_constant<Fsmc>(s));  // no states at all
+  s.surface = SurfaceKind::kIntegral;
+  EXPECT_FALSE(controller_states_constant<Smc>(s));
+  if (!wide_lanes_supported()) {
+    GTEST_SKIP() << "this CPU has no AVX-512: the wide path is not taken here";
+  }
+  for (const SurfaceKind surface : {SurfaceKind::kProportional, SurfaceKind::kIntegral}) {
+    s.surface = surface;
+    std::vector<Eigen::VectorXd> population = random_population(smc, s, kWideBatchLanes, 37);
+    population[9] = diverging_theta(smc, s);
+    const std::vector<Indices<double>> wide =
+        simulate_batch(smc, s, population, 1, IndexScope::kSamples, nullptr, kWideBatchLanes);
+    const std::string name = surface == SurfaceKind::kIntegral ? "integral" : "proportional";
+    for (int m = 0; m < kWideBatchLanes; ++m)
+      expect_identical(simulate(smc, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
+                       name + " member " + std::to_string(m));
+    if (surface == SurfaceKind::kProportional) EXPECT_TRUE(wide[9].nonfinite);  // on ∫e it stays finite for 2 s
   }
 }
 
