@@ -46,11 +46,12 @@ std::vector<BatchChunk> plan_with(int members, int min_width, int wide_chunks) {
   return chunks;
 }
 
-// Time of a chunk in units of one 4-lane chunk. Measured on the Xeon VM (AVX-512): 16 lanes
-// run at 1.4-2.0x the per-lane rate of 4 lanes, so a 16-lane chunk takes about 2.5 units; a
-// 2-lane chunk or one scalar rollout about 0.8.
+// Time of a chunk in units of one 4-lane chunk. Measured on the 2-core EPYC (AVX-512), one
+// 40 s chunk of each width through the family table, one core: a 16-lane chunk takes
+// 1.7 (SMC), 1.9 (FSMC) or 2.2 (STA) units; a 2-lane chunk or one scalar rollout 0.95-1.07,
+// as long as a 4-lane one (both are bound by the latency of one rollout's step).
 double chunk_cost(const BatchChunk& c) {
-  return c.width == kWideBatchLanes ? 2.5 : (c.width == kBatchLanes ? 1.0 : 0.8);
+  return c.width == kWideBatchLanes ? 1.9 : 1.0;
 }
 
 // Finish time of the plan when `threads` threads take the chunks in order, each the next one

@@ -74,9 +74,10 @@ struct BatchChunk {
 // kBatchLanes, full chunks of 4 and the tail in the narrowest chunk that holds it (at least
 // `min_width`); with kWideBatchLanes, k chunks of 16 first (the last possibly partly filled),
 // the k that finishes first under parallel_for's dynamic schedule, by a cost model measured
-// on an AVX-512 machine (a 16-lane chunk ≈ 2.5 four-lane chunks; ties: the least total
-// work). E.g. 16 members on 2 threads: four chunks of 4; on 1 thread: one of 16. Which chunk
-// a member lands in never changes its bits, only the time.
+// on an AVX-512 machine (a 16-lane chunk ≈ 1.9 four-lane chunks, a 2-lane chunk or a scalar
+// rollout ≈ 1; ties: the least total work). E.g. 16 members on 1 or 2 threads: one chunk
+// of 16; 24 on 3 threads: two of 16 (one half full); the paper's 50 particles on 2 threads:
+// three of 16 and one of 2. Which chunk a member lands in never changes its bits, only the time.
 std::vector<BatchChunk> plan_batch_chunks(int members, int threads, int lane_width, int min_width);
 
 namespace batch_detail {

@@ -275,8 +275,8 @@ TEST(BatchRollout, WideLanesHoldSmcStatesOnlyOnTheProportionalSurface) {
   }
 }
 
-// The chunk plan (known answers of the cost model: a 16-lane chunk ≈ 2.5 four-lane chunks,
-// a 2-lane chunk or a scalar rollout 0.8), and that every plan covers every member once.
+// The chunk plan (known answers of the cost model: a 16-lane chunk ≈ 1.9 four-lane chunks,
+// a 2-lane chunk or a scalar rollout 1), and that every plan covers every member once.
 std::string plan_text(const std::vector<BatchChunk>& plan) {
   std::string out;
   for (const BatchChunk& c : plan) out += (out.empty() ? "" : " ") + std::to_string(c.count) + "/" + std::to_string(c.width);
@@ -284,16 +284,19 @@ std::string plan_text(const std::vector<BatchChunk>& plan) {
 }
 TEST(BatchRollout, ChunkPlanPicksTheWidthThatFinishesFirst) {
   EXPECT_EQ(plan_text(plan_batch_chunks(16, 1, kWideBatchLanes, 1)), "16/16");
-  EXPECT_EQ(plan_text(plan_batch_chunks(16, 2, kWideBatchLanes, 1)), "4/4 4/4 4/4 4/4");  // 2 units, not 2.5
+  EXPECT_EQ(plan_text(plan_batch_chunks(16, 2, kWideBatchLanes, 1)), "16/16");  // 1.9 units, not 2
   EXPECT_EQ(plan_text(plan_batch_chunks(27, 1, kWideBatchLanes, 1)), "16/16 11/16");
   EXPECT_EQ(plan_text(plan_batch_chunks(50, 2, kWideBatchLanes, 1)), "16/16 16/16 16/16 2/2");  // the paper's PSO
-  EXPECT_EQ(plan_text(plan_batch_chunks(8, 1, kWideBatchLanes, 1)), "4/4 4/4");
+  EXPECT_EQ(plan_text(plan_batch_chunks(8, 1, kWideBatchLanes, 1)), "8/16");  // 1.9, not 2
+  EXPECT_EQ(plan_text(plan_batch_chunks(4, 1, kWideBatchLanes, 1)), "4/4");
+  EXPECT_EQ(plan_text(plan_batch_chunks(7, 2, kWideBatchLanes, 1)), "4/4 3/4");  // 1 unit, not 1.9
   EXPECT_EQ(plan_text(plan_batch_chunks(9, 1, kWideBatchLanes, 1)), "9/16");
   EXPECT_EQ(plan_text(plan_batch_chunks(1, 1, kWideBatchLanes, 2)), "1/2");  // a lone member stays on lanes
-  EXPECT_EQ(plan_text(plan_batch_chunks(9, 2, kWideBatchLanes, 1)), "4/4 4/4 1/1");  // 1.8 units, not 2.5
+  EXPECT_EQ(plan_text(plan_batch_chunks(9, 2, kWideBatchLanes, 1)), "9/16");  // 1.9 units, not 2
+  EXPECT_EQ(plan_text(plan_batch_chunks(5, 2, kWideBatchLanes, 1)), "4/4 1/1");  // 1 unit, not 1.9
   EXPECT_EQ(plan_text(plan_batch_chunks(34, 2, kWideBatchLanes, 1)), "16/16 16/16 2/2");
   EXPECT_EQ(plan_text(plan_batch_chunks(48, 3, kWideBatchLanes, 1)), "16/16 16/16 16/16");
-  EXPECT_EQ(plan_text(plan_batch_chunks(24, 3, kWideBatchLanes, 1)), "4/4 4/4 4/4 4/4 4/4 4/4");
+  EXPECT_EQ(plan_text(plan_batch_chunks(24, 3, kWideBatchLanes, 1)), "16/16 8/16");  // 1.9, not 2; less work than 16+4+4
   EXPECT_EQ(plan_text(plan_batch_chunks(11, 2, kBatchLanes, 1)), "4/4 4/4 3/4");
   EXPECT_EQ(plan_text(plan_batch_chunks(5, 1, kBatchLanes, 1)), "4/4 1/1");
   for (int members = 0; members <= 70; ++members)
