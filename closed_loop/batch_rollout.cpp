@@ -19,7 +19,10 @@
 // rollout_lanes flattened: 4 lanes ~24.6 M lane-steps/s, 8 lanes ~18.5 M (SMC; STA
 // alike). With 8 lanes (two ymm per value) the loop state no longer fits the 16 ymm
 // registers and spills; without flattening both are ~2x slower (values pass through
-// memory between the non-inlined law / model / sin-cos functions).
+// memory between the non-inlined law / model / sin-cos functions). On the 2-core EPYC with
+// AVX-512, after the 2026-12-18 kernel changes (is_finite, sin/cos, SMC's held states), one
+// 40 s chunk through the family table: 16 lanes 2.4x (SMC), 1.8x (STA), 2.1x (FSMC) the
+// per-rollout rate of 4 lanes.
 
 namespace auvtune {
 namespace {

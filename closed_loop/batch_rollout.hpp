@@ -214,7 +214,7 @@ AUVTUNE_WIDE_TARGET AUVTUNE_FLATTEN void rollout_wide_with(const Scenario& scena
 // The wide path in the sample scope (wide_lanes_serve). Without the loop's extras and with
 // states that do not move (controller_states_constant: SMC on the proportional surface), the
 // kernel holds them instead of integrating them: measured on the 2-core EPYC, a 16-lane SMC
-// chunk 0.70 -> 0.60 ms per rollout, the same bits (the 4-lane and scalar paths, not
+// chunk 0.69 -> 0.60 ms per rollout, the same bits (the 4-lane and scalar paths, not
 // register-bound, gained nothing, so they integrate them as before).
 template <template <typename> class Controller>
 void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, int lanes_used, Indices<double>* out,

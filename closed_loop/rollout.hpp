@@ -92,7 +92,7 @@ struct NoStageIndices {
 
 // The closed loop of one controller: ODE state x = [ζ (3), ν (3), xc (kStates)]. With
 // kIntegrateStates = false (only where controller_states_constant holds), x = [ζ, ν] and the
-// controller is handed its initial states at every evaluation instead: the same values,
+// controller is handed its initial states at every evaluation instead (constant_states_): the same values,
 // without the RK4 work and the registers of states that do not move (the 16-lane kernel is
 // register-bound).
 template <typename S, template <typename> class Controller, bool kExtras = true, bool kIntegrateStates = true>
@@ -128,7 +128,7 @@ class ClosedLoop {
                    scenario.disturbance.tau_max[2] > 0.0),
         share_unforced_(kMayShareUnforced && !measurement_on_ && scenario.disturbance.current_speed_mps == 0.0 &&
                         same_bits(scenario.simulated_plant(), scenario.controller_model)) {
-    if constexpr (!kIntegrateStates) controller_.initial_states(held_states_.data());
+    if constexpr (!kIntegrateStates) controller_.initial_states(constant_states_.data());
   }
 
   State initial_state() const {
@@ -140,10 +140,10 @@ class ClosedLoop {
     if constexpr (kIntegrateStates) controller_.initial_states(x.data() + 6);
     return x;
   }
-  // The controller states at state x: x's, or the held ones.
+  // The controller states at state x: x's, or the constant ones.
   const S* controller_states(const State& x) const {
     if constexpr (kIntegrateStates) return x.data() + 6;
-    else return held_states_.data();
+    else return constant_states_.data();
   }
 
   // What the controller is fed at step n: the true point, or with measurement noise the
@@ -302,7 +302,7 @@ class ClosedLoop {
   bool saturates_;       // some τ_max,i > 0
   bool share_unforced_;  // point() computes M⁻¹(−Cν − Dν) once for the law and the plant
   Law held_law_{};  // the law output held between control samples (period_steps_ > 1)
-  std::array<S, kIntegrateStates ? 0 : kStates> held_states_;  // the constant states (kIntegrateStates = false)
+  std::array<S, kIntegrateStates ? 0 : kStates> constant_states_;  // their initial values (kIntegrateStates = false)
 };
 
 // Accumulates the indices of docs/indices.md sample by sample; with kStages also the

@@ -17,7 +17,9 @@
 // Comparisons return a LaneMask<N> (all-ones / all-zeros per lane). Code shared with the
 // scalar types branches on S comparisons only through select(mask, a, b)
 // (plant/scalar_math.hpp has the bool overload), so sign(), saturate_unit() and the
-// actuator clamp are written once for double, ceres::Jet and Lanes.
+// actuator clamp are written once for double, ceres::Jet and Lanes. The one exception is
+// sin_cos_kernel's shortcut, taken for a pack only when its condition holds on every lane
+// (below_reduction_bound), and giving each lane the bits either branch gives.
 //
 // A controller whose once-per-step work has data-dependent control flow (the FSMC gain
 // scheduler) can run that part lane by lane on doubles with lane_of()/set_lane() under

@@ -58,11 +58,12 @@ inline void sin_cos_polynomials(const S& r, S* sin_r, S* cos_r) {
 
 // Below this |x| the reduction by π/2 is the identity: k = round(x·2/π) = 0, so r = x, the
 // quadrant is 0 and the result is the polynomials of x, bit for bit ((1 − 0)·p + 0·q = p for
-// finite p, q ≠ −0). sin_cos_kernel branches on it to skip the reduction's dependent chain
-// (ψ stays near 0.3 rad in the nominal scenario, so nearly every ψ evaluation takes it): a
-// double when it is below, a lane pack when every lane is (plant/lanes.hpp overloads
-// below_reduction_bound). A pack with some lane beyond it takes the full reduction, whose
-// bits are the polynomials' on the other lanes too, except sin(−0) = +0 there.
+// finite p, q and p ≠ −0; the sine polynomial never returns −0, since it maps ±0 to +0).
+// sin_cos_kernel branches on it to skip the reduction's dependent chain (ψ stays near
+// 0.3 rad in the nominal scenario, so nearly every ψ evaluation takes it): a double when it
+// is below, a lane pack when every lane is (plant/lanes.hpp overloads below_reduction_bound).
+// A pack with some lane beyond it takes the full reduction, whose bits on the other lanes are
+// the polynomials' all the same.
 inline constexpr double kSinCosNoReductionBound = 0.78;  // < π/4 and x·2/π < 0.5
 inline bool below_reduction_bound(double x) { return std::abs(x) < kSinCosNoReductionBound; }
 

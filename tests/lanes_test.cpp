@@ -1,6 +1,6 @@
 // plant/lanes.hpp: every lane of every Lanes<N> operation equals the double operation
 // bit for bit, including the edge values the rollout can meet (±0, subnormals, ±inf,
-// NaN), for each chunk layout (N = 1, 2, 4, 8, 3).
+// NaN), for each chunk layout (N = 1, 2, 4, 8, 16, 3).
 #include <gtest/gtest.h>
 
 #include "tests/bit_pattern.hpp"
@@ -89,7 +89,7 @@ TEST(Lanes, EveryOperationMatchesDoubleBitForBit) {
   check_all<3>();
   check_all<4>();
   check_all<8>();
-  check_all<16>();  // chunks of 8 (one zmm register in the AVX-512 kernel)
+  check_all<16>();  // chunks of 8 (the wide kernel's layout; built here for x86-64-v3)
 }
 
 TEST(Lanes, SinCosKernelMatchesTheScalarKernelPerLane) {
@@ -108,30 +108,35 @@ TEST(Lanes, SinCosKernelMatchesTheScalarKernelPerLane) {
 }
 
 // sin_cos_kernel skips the reduction for a pack only when every lane is below the bound:
-// all-below packs (with ±0 and the largest value below), packs that straddle it, and packs
-// with a non-finite lane give each lane the scalar kernel's bits (sin(−0) = −0 included
-// where the whole pack is below).
+// all-below packs (with ±0, subnormals and the largest value below), packs with one lane at or
+// just above the bound, or non-finite (±NaN, ±inf, the largest double) in any position, give
+// each lane the scalar kernel's bits.
 template <int N>
 void check_reduction_edges() {
-  const double below = std::nextafter(kSinCosNoReductionBound, 0.0);
+  const double bound = kSinCosNoReductionBound;
+  const double below = std::nextafter(bound, 0.0), above = std::nextafter(bound, 1.0);
   const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<std::vector<double>> packs = {
-      {-0.0, 0.0, below, -below, 0.3, -0.3, 1e-310, 0.77},
-      {0.3, kSinCosNoReductionBound, 0.2, 0.1, -0.3, 0.5, 0.6, 0.7},
-      {0.3, 0.2, 0.1, 0.0, -0.3, 0.5, 0.6, -kSinCosNoReductionBound},
-      {0.3, std::numeric_limits<double>::quiet_NaN(), 0.2, 0.1, 0.4, 0.5, 0.6, 0.7},
-      {0.3, 0.2, 0.1, 0.0, -inf, 0.5, 0.6, 0.7},
-      {2.0, -3.0, 20.0, 0.3, 1.5, -0.9, 0.79, 5.0}};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> inside = {-0.0, 0.0, below, -below, 0.3, -0.3, 1e-310, -1e-310,
+                                      0.77, -0.5, 0.1, 0.2, -0.7, 0.6, 0.05, -0.05};
+  const std::vector<double> outside = {bound, -bound, above, -above, inf, -inf, nan, -nan,
+                                       std::numeric_limits<double>::max(), 2.0, -20.0};
+  std::vector<std::vector<double>> packs = {inside};
+  for (const double odd : outside)
+    for (const int lane : {0, N / 2, N - 1}) {  // the first, a middle and the last lane (chunk)
+      std::vector<double> pack = inside;
+      pack[static_cast<size_t>(lane)] = odd;
+      packs.push_back(pack);
+    }
   for (const std::vector<double>& values : packs) {
     Lanes<N> x(0.0);
-    for (int l = 0; l < N; ++l) x.set(l, values[static_cast<size_t>(l) % values.size()]);
+    for (int l = 0; l < N; ++l) x.set(l, values[static_cast<size_t>(l)]);
     bool every_lane_below = true;
-    for (int l = 0; l < N; ++l) every_lane_below = every_lane_below && std::abs(x[l]) < kSinCosNoReductionBound;
+    for (int l = 0; l < N; ++l) every_lane_below = every_lane_below && std::abs(x[l]) < bound;
     EXPECT_EQ(below_reduction_bound(x), every_lane_below) << "N=" << N << " first lane " << x[0];
     Lanes<N> s, c;
     sin_cos(x, &s, &c);
     for (int l = 0; l < N; ++l) {
-      if (x[l] == 0.0 && !every_lane_below) continue;  // the full reduction's sin(−0) is +0
       double ss, cc;
       sin_cos(x[l], &ss, &cc);
       EXPECT_EQ(bits(s[l]), bits(ss)) << "N=" << N << " lane " << l << " x=" << x[l];

@@ -4,11 +4,15 @@
 
 #include <cmath>
 
+#include "tests/bit_pattern.hpp"
 #include "closed_loop/controller_family.hpp"
+#include "closed_loop/registered_laws.hpp"
 #include "closed_loop/scenario_file.hpp"
 
 namespace auvtune {
 namespace {
+
+using testing::bits;
 
 TEST(Smc, DrivesTheNominalErrorsIntoASmallBand) {
   const Scenario s;  // the paper's nominal scenario
@@ -107,6 +111,36 @@ TEST(Rollout, IndicesFollowTheirDefinitionsOnTheTrace) {
   }
   EXPECT_NEAR(r.channel[1].itae, itae_y, 1e-9 * itae_y);
   EXPECT_NEAR(r.channel[0].rmse, std::sqrt(sum_sq_x / trace.size()), 1e-12);
+}
+
+// The loop that holds SMC's ∫e instead of integrating it (what the 16-lane kernel runs on the
+// proportional surface) against the loop that integrates it, step by step in double: the
+// integrated states never leave their initial values, so the trajectories are the same bits.
+TEST(Rollout, HoldingConstantControllerStatesGivesTheIntegratedTrajectory) {
+  Scenario s;
+  s.horizon_s = 3.0;
+  s.disturbance.level = 40.0;  // a non-trivial trajectory
+  s.disturbance.seed = 3;
+  ASSERT_TRUE(controller_states_constant<Smc>(s));
+  const Eigen::VectorXd theta = named_parameters(parse_family("smc"), "paper-smc");
+  ClosedLoop<double, Smc, false, true> integrating(s, theta.data());
+  ClosedLoop<double, Smc, false, false> holding(s, theta.data());
+  static_assert(decltype(integrating)::kDim == 9 && decltype(holding)::kDim == 6);
+  IndexAccumulator<double> acc_a(s.step_s, s.steps()), acc_b(s.step_s, s.steps());
+  auto xa = integrating.initial_state();
+  auto xb = holding.initial_state();
+  for (long n = 0; n < s.steps(); ++n) {
+    const auto at_a = integrating.sample(n, xa, &acc_a);
+    const auto at_b = holding.sample(n, xb, &acc_b);
+    xa = integrating.advance(n, xa, at_a);
+    xb = holding.advance(n, xb, at_b);
+    for (int i = 0; i < 6; ++i) ASSERT_EQ(bits(xa[i]), bits(xb[i])) << "step " << n << " component " << i;
+    for (int i = 6; i < 9; ++i) ASSERT_EQ(bits(xa[i]), bits(0.0)) << "step " << n << " state " << i;
+  }
+  EXPECT_GT(std::abs(xa[1]), 0.1);  // the vehicle moved
+  // On the integral surface ∫e moves, so there the states are not constant.
+  s.surface = SurfaceKind::kIntegral;
+  EXPECT_FALSE(controller_states_constant<Smc>(s));
 }
 
 }  // namespace
