@@ -30,7 +30,7 @@ add_compile_options(-ffp-contract=off -fno-math-errno -Wall -Wextra -Wno-unused-
 # Functions start on a 64-byte boundary, so a kernel's inner layout (loop and branch
 # alignment) does not depend on where the linker puts it. Measured on the 2-core EPYC: the
 # same object code of the 16-lane STA kernel ran a 40 s chunk in 14.2 or 17.1 ms depending
-# on its link position (15-16-byte default alignment); with 64 it is 14.2 at both.
+# on its link position (GCC's default: 16 bytes); with 64 it is 14.2 at both.
 add_compile_options(-falign-functions=64)
 if(AUVTUNE_ARCH)
   add_compile_options(-march=${AUVTUNE_ARCH} -mno-fma)
