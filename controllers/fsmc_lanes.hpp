@@ -4,12 +4,9 @@
 // so lane l computes the scalar bits. Sampled centroid (a reference mode with loops and
 // branches): lane by lane through the scalar fsmc_schedule<double>.
 //
-// NOT YET INCLUDED by closed_loop/batch_rollout.cpp: Fsmc<Lanes<N>> compiles only once
-// controllers/fuzzy_scheduler.hpp branches through select() (fuzzy_detail::min_, max_,
-// clamp_, sort3_ as compare-exchange, the t* choice in segment_shape_moments and the
-// "no rule fired" midpoint in centroid_from_moments) — selection only, so the double and
-// Jet bits do not change. With that, batch_rollout.cpp includes this header and returns
-// true from has_lanes_path(kFsmc) (tests/batch_rollout_test.cpp covers FSMC already).
+// closed_loop/registered_laws.hpp includes this header, so every batched FSMC rollout (and
+// the controller-step benchmark) takes this overload; tests/batch_rollout_test.cpp checks
+// its lanes against the scalar rollout bit for bit.
 #pragma once
 
 #include <array>

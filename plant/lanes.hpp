@@ -222,17 +222,31 @@ inline LaneMask<N> operator!(const LaneMask<N>& a) {
   for (int k = 0; k < LaneMask<N>::kK; ++k) r.c[k] = ~a.c[k];
   return r;
 }
+// any_lane / all_lanes reduce the chunks with | / & first and then the lanes of one chunk:
+// K − 1 vector operations and W lane reads instead of N lane reads.
 template <int N>
 inline bool any_lane(const LaneMask<N>& a) {
-  for (int l = 0; l < N; ++l)
-    if (a[l]) return true;
-  return false;
+  typename LaneMask<N>::Chunk any = a.c[0];
+  for (int k = 1; k < LaneMask<N>::kK; ++k) any = any | a.c[k];
+  if constexpr (LaneMask<N>::kW == 1) {
+    return any != 0;
+  } else {
+    std::int64_t r = 0;
+    for (int l = 0; l < LaneMask<N>::kW; ++l) r |= any[l];
+    return r != 0;
+  }
 }
 template <int N>
 inline bool all_lanes(const LaneMask<N>& a) {
-  for (int l = 0; l < N; ++l)
-    if (!a[l]) return false;
-  return true;
+  typename LaneMask<N>::Chunk all = a.c[0];
+  for (int k = 1; k < LaneMask<N>::kK; ++k) all = all & a.c[k];
+  if constexpr (LaneMask<N>::kW == 1) {
+    return all != 0;
+  } else {
+    std::int64_t r = -1;
+    for (int l = 0; l < LaneMask<N>::kW; ++l) r &= all[l];
+    return r != 0;
+  }
 }
 
 // select(c, a, b)[l] = c[l] ? a[l] : b[l] — the lane form of scalar_math.hpp's select()
@@ -320,22 +334,18 @@ inline LaneMask<N> is_finite(const Lanes<N>& a) {
 // bits(|x|) − bits(bound) is negative, integer arithmetic as in is_finite.
 template <int N>
 inline bool below_reduction_bound(const Lanes<N>& x) {
-  if constexpr (Lanes<N>::kW == 1) {
-    for (int k = 0; k < Lanes<N>::kK; ++k)
-      if (!below_reduction_bound(x.c[k])) return false;
-    return true;
-  } else {
-    using I = typename LaneMask<N>::Chunk;
-    const std::int64_t bound_bits = std::bit_cast<std::int64_t>(kSinCosNoReductionBound);
-    I below = I{} - 1;
-    for (int k = 0; k < Lanes<N>::kK; ++k) {
+  LaneMask<N> below;
+  for (int k = 0; k < Lanes<N>::kK; ++k) {
+    if constexpr (Lanes<N>::kW == 1) {
+      below.c[k] = below_reduction_bound(x.c[k]) ? -1 : 0;
+    } else {
+      using I = typename LaneMask<N>::Chunk;
+      const std::int64_t bound_bits = std::bit_cast<std::int64_t>(kSinCosNoReductionBound);
       const I magnitude = reinterpret_cast<I>(x.c[k]) & (I{} + 0x7fffffffffffffffLL);
-      below = below & ((magnitude - bound_bits) >> 63);
+      below.c[k] = (magnitude - bound_bits) >> 63;
     }
-    std::int64_t all = -1;
-    for (int l = 0; l < Lanes<N>::kW; ++l) all &= below[l];
-    return all != 0;
   }
+  return all_lanes(below);
 }
 
 // ---- lane access ----------------------------------------------------------------------
