@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "tuners/analytic_objectives.hpp"
@@ -56,6 +57,41 @@ TEST(random_search, ResultDoesNotDependOnThreadsOrBatchSize) {
   }
 }
 
+// Several batches to a parallel call (the default is four) change only the grouping of the
+// evaluations: every row, the per-batch curve, the initial cost and the message are those of
+// one batch a call. The curve is checked against the trace itself, batch by batch.
+TEST(random_search, BatchesPerCallChangeNothingButTheGrouping) {
+  const AnalyticObjective f = Sphere3();
+  for (const int budget : {30, 100, 123, 250}) {
+    RandomSearchOptions one;
+    one.batches_per_call = 1;
+    const Summary a = run_random_search(f, RunWith(budget, 5, 2), one);
+    const size_t batches = static_cast<size_t>((budget + 49) / 50);
+    ASSERT_EQ(a.iteration_best_cost.size(), batches) << "budget " << budget;
+    for (size_t i = 0; i < batches; ++i) {
+      const size_t last_row = std::min<size_t>(50 * (i + 1), static_cast<size_t>(budget)) - 1;
+      EXPECT_EQ(a.iteration_best_cost[i], a.trace[last_row].best_so_far) << "budget " << budget << " batch " << i;
+    }
+    EXPECT_EQ(a.initial_cost, a.iteration_best_cost.front());
+    for (const int per_call : {2, 3, 7}) {
+      RandomSearchOptions several;
+      several.batches_per_call = per_call;
+      const Summary b = run_random_search(f, RunWith(budget, 5, 2), several);
+      ASSERT_EQ(a.trace.size(), b.trace.size());
+      for (size_t i = 0; i < a.trace.size(); ++i) {
+        EXPECT_EQ(a.trace[i].value, b.trace[i].value);
+        EXPECT_EQ(a.trace[i].best_so_far, b.trace[i].best_so_far);
+        EXPECT_EQ(a.trace[i].theta, b.trace[i].theta);
+      }
+      EXPECT_EQ(a.iteration_best_cost, b.iteration_best_cost) << "budget " << budget << ", " << per_call << " a call";
+      EXPECT_EQ(a.initial_cost, b.initial_cost);
+      EXPECT_EQ(a.best_cost, b.best_cost);
+      EXPECT_EQ(a.best_theta, b.best_theta);
+      EXPECT_EQ(a.message, b.message);
+    }
+  }
+}
+
 TEST(random_search, BestIsTheTraceMinimum) {
   const Summary s = run_random_search(Sphere3(), RunWith(500));
   double best = s.trace.front().value;
@@ -72,6 +108,14 @@ TEST(random_search, RejectsBadBatchSize) {
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("batch_size must be >= 1, got 0"));
+  }
+  RandomSearchOptions p;
+  p.batches_per_call = 0;
+  try {
+    run_random_search(Sphere3(), RunWith(10), p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("batches_per_call must be >= 1, got 0"));
   }
 }
 

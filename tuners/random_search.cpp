@@ -13,6 +13,10 @@ bool RandomSearchOptions::IsValid(std::string* why) const {
     *why = "batch_size must be >= 1, got " + std::to_string(batch_size);
     return false;
   }
+  if (batches_per_call < 1) {
+    *why = "batches_per_call must be >= 1, got " + std::to_string(batches_per_call);
+    return false;
+  }
   return true;
 }
 
@@ -27,24 +31,26 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
   const Eigen::VectorXd& ub = budget.bounds().upper;
   UniformRng rng(run.seed);
 
-  double initial_cost = 0.0;
-  std::vector<double> iteration_best;
-  std::vector<Eigen::VectorXd> batch;
+  // The best after every batch, kept by the budget in evaluation order (a call may hold
+  // several batches; a budget below one batch is one truncated batch).
+  budget.set_best_checkpoints(std::min(options.batch_size, budget.budget()), options.batch_size);
+  const long call_points = static_cast<long>(options.batch_size) * options.batches_per_call;
+  std::vector<Eigen::VectorXd> points;
   std::vector<double> values, thresholds;
   while (!budget.exhausted()) {
     // Draw only what will be evaluated: the stream is point-major, so a smaller budget or
     // another batch size gives a prefix of the same sequence of points.
-    const int k = std::min(options.batch_size, budget.remaining());
-    batch.assign(static_cast<size_t>(k), Eigen::VectorXd(n));
-    for (Eigen::VectorXd& point : batch)
+    const int k = static_cast<int>(std::min<long>(call_points, budget.remaining()));
+    points.assign(static_cast<size_t>(k), Eigen::VectorXd(n));
+    for (Eigen::VectorXd& point : points)
       for (int d = 0; d < n; ++d) point[d] = rng.uniform(lb[d], ub[d]);
     // Early abandoning: a point only matters if it is below the best so far (+inf before
-    // the first batch), the threshold of every point of the batch.
-    if (run.early_abandoning) thresholds.assign(batch.size(), budget.best_value());
-    budget.evaluate_batch(batch, &values, run.early_abandoning ? &thresholds : nullptr);
-    if (iteration_best.empty()) initial_cost = budget.best_value();
-    iteration_best.push_back(budget.best_value());
+    // the first call), the threshold of every point of the call.
+    if (run.early_abandoning) thresholds.assign(points.size(), budget.best_value());
+    budget.evaluate_batch(points, &values, run.early_abandoning ? &thresholds : nullptr);
   }
+  std::vector<double> iteration_best = budget.checkpoint_bests();
+  const double initial_cost = iteration_best.front();
   const std::string message = std::to_string(iteration_best.size()) + " batches of up to " +
                               std::to_string(options.batch_size);
   return detail::finish_summary(budget, run, "random_search", TerminationReason::kBudgetExhausted,
@@ -59,6 +65,7 @@ RandomSearchOptions random_search_options(const OptionMap& map) {
   RandomSearchOptions o;
   OptionReader r("random_search", map);
   r.read("batch_size", &o.batch_size);
+  r.read("batches_per_call", &o.batches_per_call);
   r.finish();
   detail::require_valid(o, "random search options");
   return o;
@@ -66,7 +73,7 @@ RandomSearchOptions random_search_options(const OptionMap& map) {
 }  // namespace
 
 std::vector<TunerEntry> random_search_tuner_entries() {
-  return {{{"random_search", "uniform random points in the box, in parallel batches of 50 (--opt batch_size)",
+  return {{{"random_search", "uniform random points in the box, batches of 50 (--opt batch_size), four to a parallel call (--opt batches_per_call)",
             false, true, false, false},
            [](const OptionMap& m) { random_search_options(m); },
            [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {
