@@ -1,7 +1,9 @@
 // The FSMC gain scheduler on lane packs (plant/lanes.hpp), found by ADL from Fsmc<S>::
 // begin_step's unqualified fsmc_schedule() call when S = Lanes<N> (controllers/fsmc.hpp).
-// Exact centroid: the same schedule() template on lanes (its comparisons are select()s),
-// so lane l computes the scalar bits. Sampled centroid (a reference mode with loops and
+// Exact centroid: the same schedule_prepared() template on lanes (its comparisons are
+// select()s), so lane l computes the scalar bits; a pack takes the lower-half path
+// (controllers/fuzzy_scheduler.hpp) when every lane's inputs are there, which gives each
+// lane the bits of either path. Sampled centroid (a reference mode with loops and
 // branches): lane by lane through the scalar fsmc_schedule<double>.
 //
 // closed_loop/registered_laws.hpp includes this header, so every batched FSMC rollout (and
@@ -10,11 +12,35 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cstdint>
 
 #include "controllers/fsmc.hpp"
 #include "plant/lanes.hpp"
 
 namespace auvtune {
+
+// The lane form of inputs_in_lower_half (controllers/fuzzy_scheduler.hpp), found by ADL:
+// true when every lane's a and b lie in [+0, ½]. Integer arithmetic on the bits, as
+// is_finite in plant/lanes.hpp (GCC 12 turns a 512-bit comparison kept as a mask into one
+// scalar compare per lane): with x = bits & 0x7ff…f, a lane is outside iff its sign bit is
+// set or ½'s bits − x is negative; neither subtraction can overflow.
+template <int N>
+inline bool inputs_in_lower_half(const Lanes<N>& a, const Lanes<N>& b) {
+  LaneMask<N> outside;
+  for (int k = 0; k < Lanes<N>::kK; ++k) {
+    if constexpr (Lanes<N>::kW == 1) {
+      outside.c[k] = inputs_in_lower_half(a.c[k], b.c[k]) ? 0 : -1;
+    } else {
+      using I = typename LaneMask<N>::Chunk;
+      const std::int64_t half = std::bit_cast<std::int64_t>(0.5);
+      const I magnitude = I{} + 0x7fffffffffffffffLL;
+      const I bits_a = reinterpret_cast<I>(a.c[k]), bits_b = reinterpret_cast<I>(b.c[k]);
+      outside.c[k] = ((half - (bits_a & magnitude)) | bits_a | (half - (bits_b & magnitude)) | bits_b) >> 63;
+    }
+  }
+  return !any_lane(outside);
+}
 
 template <int N>
 inline ChannelSchedule<Lanes<N>> fsmc_schedule(const Lanes<N>& a, const Lanes<N>& b,

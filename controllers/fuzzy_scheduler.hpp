@@ -60,9 +60,25 @@
 //   M = [R(u,1) − R(u,1−t*)] − [Rm(u,1) − Rm(u,1−t*)]      + [Rm(v,1) − Rm(v,t*)].
 // This equals the trapezoid-moment sum over the breakpoints {t*, 1−u, v, …} of f, without
 // having to collect and sort them.
+//
+// ----------------------------------------------------------------------------------
+// The lower half: a, b ∈ [+0, ½], where no High input term fires
+// ----------------------------------------------------------------------------------
+// There the input terms are Low = 1 − 2x, Med = 2x, High = +0 exactly, so every rule with a
+// High antecedent fires +0: w_H = +0, and the (L,H)→M rule drops out of w_M. Segment 3 then
+// has area and moment +0, and segment 2, f_{w_M, 0}, is the falling part alone — the
+// closed form of segment 3 with u = w_M. Every term dropped this way is an exact +0 added to
+// a sum that is not −0, so the general path and schedule_lower_half give the same bits
+// (the step-by-step argument is at schedule_lower_half). On the paper scenario 99 % of an
+// FSMC's channel-steps are in the lower half (16 random θ, every lane at once), so
+// schedule_prepared takes this path whenever both inputs are there — for double and for
+// lane packs (every lane). Not for ceres::Jet: at an input exactly 0 a Jet's w_H can have
+// value 0 and a non-zero derivative, which the general path keeps.
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cstdint>
 
 #include "plant/scalar_math.hpp"
 
@@ -166,6 +182,37 @@ inline FiringStrengths<Scalar> fire(Scalar a, Scalar b) {
   return w;
 }
 
+// fire() for a, b ∈ [+0, ½] (inputs_in_lower_half), the same bits: there 1 − 2x ≥ +0 and
+// 2x ≤ 1 ≤ 2 − 2x, so max(0, 1 − 2x) and min(2x, 2 − 2x) select 1 − 2x and 2x, and
+// max(0, 2x − 1) selects +0. Every rule with a High antecedent is then min(·, +0) = +0, and
+// max(+0, y) = y for the y ≥ +0 here: w.low is fire()'s, w.med loses its (L,H) rule, w.high = +0.
+template <typename Scalar>
+inline FiringStrengths<Scalar> fire_lower_half(const Scalar& a, const Scalar& b) {
+  using fuzzy_detail::max_;
+  using fuzzy_detail::min_;
+  const Scalar one(1), two(2);
+  const Scalar a_low = one - two * a, a_med = two * a;
+  const Scalar b_low = one - two * b, b_med = two * b;
+  FiringStrengths<Scalar> w;
+  w.low = max_(min_(a_low, b_low), min_(a_low, b_med));
+  w.med = max_(min_(a_med, b_low), min_(a_med, b_med));
+  w.high = Scalar(0);
+  return w;
+}
+
+// Whether both inputs (already clamped to [0, 1]) lie in [+0, ½]: a test on the bits, so
+// −0 and NaN are outside (the general path handles them). Only double and lane packs
+// (controllers/fsmc_lanes.hpp, found by ADL) take the lower half; any other scalar
+// (ceres::Jet) never does, see the note at the top.
+template <typename Scalar>
+inline bool inputs_in_lower_half(const Scalar&, const Scalar&) {
+  return false;
+}
+inline bool inputs_in_lower_half(double a, double b) {
+  const std::uint64_t half = std::bit_cast<std::uint64_t>(0.5);
+  return std::bit_cast<std::uint64_t>(a) <= half && std::bit_cast<std::uint64_t>(b) <= half;
+}
+
 // Area A_k = ∫₀¹ f dt and first moment M_k = ∫₀¹ t f dt of the aggregate on each of the four
 // segments in local coordinates (see the geometry note at the top). Depends only on the
 // firing strengths, so one channel computes it once for both outputs.
@@ -211,6 +258,28 @@ inline SegmentMoments<Scalar> segment_moments(const FiringStrengths<Scalar>& w) 
   return m;
 }
 
+// segment_moments() for w.high = +0 (fire_lower_half), the same bits on segments 0–2;
+// segment 3 is +0 and centroid_from_prepared<3> leaves it out. With u = w.med ≥ +0 and
+// v = +0, segment_shape_moments computes: u > 0: t* = max(1, ½) = 1, R(u, +0) = Rm(u, +0) =
+// +0 and R(+0, ·) = Rm(+0, ·) = +0, so area = R(u, 1) − (+0) + (+0 − (+0)) = R(u, 1) and
+// moment = R(u, 1) − Rm(u, 1) (both > 0, so adding +0 keeps them); u = +0: t* = +0 and
+// every ramp is +0, as is the closed form below. That closed form is segment 3's, with u.
+template <typename Scalar>
+inline SegmentMoments<Scalar> segment_moments_lower_half(const FiringStrengths<Scalar>& w) {
+  SegmentMoments<Scalar> m;
+  using fuzzy_detail::ramp_area_;
+  using fuzzy_detail::ramp_moment_;
+  const Scalar one(1);
+  m.area[0] = ramp_area_(w.low, one);
+  m.moment[0] = ramp_moment_(w.low, one);
+  segment_shape_moments(w.low, w.med, m.area[1], m.moment[1]);
+  m.area[2] = ramp_area_(w.med, one);
+  m.moment[2] = m.area[2] - ramp_moment_(w.med, one);
+  m.area[3] = Scalar(0);
+  m.moment[3] = Scalar(0);
+  return m;
+}
+
 // Output peaks as the centroid needs them: clamped to [lo, hi] (the tuner bounds them by
 // the universe; the clamp keeps every segment width ≥ 0 so the result is a convex
 // combination inside [lo, hi]) and sorted ascending. Peaks are constant over a rollout, so
@@ -226,13 +295,18 @@ inline std::array<Scalar, 3> prepare_peaks(const std::array<Scalar, 3>& peaks, c
 }
 
 // Exact centroid from precomputed segment moments and prepared (clamped, sorted) peaks.
-// Zero total area → universe midpoint (docs/model.md).
-template <typename Scalar>
+// Zero total area → universe midpoint (docs/model.md). kSegments = 3 leaves out segment 3,
+// for moments whose segment 3 is +0 (segment_moments_lower_half): its terms, W·(+0) and
+// W·(p·(+0) + W·(+0)) with a finite width W ≥ 0 and a finite peak p, are +0, and the sums
+// they would be added to start at +0 and are never −0, so leaving them out changes no bit.
+// (A NaN peak makes the width of segment 2 or lower NaN too: NaN area either way.)
+template <int kSegments = 4, typename Scalar>
 inline Scalar centroid_from_prepared(const SegmentMoments<Scalar>& m, const std::array<Scalar, 3>& sorted_peaks,
                                      const Scalar& lo, const Scalar& hi) {
+  static_assert(kSegments == 3 || kSegments == 4, "the centroid sums segments 0-2 or 0-3");
   const Scalar p[5] = {lo, sorted_peaks[0], sorted_peaks[1], sorted_peaks[2], hi};
   Scalar area(0), moment(0);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < kSegments; ++k) {
     const Scalar width = p[k + 1] - p[k];
     area += width * m.area[k];
     moment += width * (p[k] * m.area[k] + width * m.moment[k]);
@@ -295,16 +369,45 @@ struct ChannelSchedule {
   Scalar k;
 };
 
-// One firing, both outputs, peaks already prepared (prepare_peaks): the FSMC's per-step call.
+// One firing, both outputs, peaks already prepared (prepare_peaks), by the general formulas.
+template <typename Scalar>
+inline ChannelSchedule<Scalar> schedule_general(const Scalar& a, const Scalar& b,
+                                                const std::array<Scalar, 3>& lambda_sorted_peaks,
+                                                const std::array<Scalar, 3>& k_sorted_peaks,
+                                                const Universe<Scalar>& lambda_universe,
+                                                const Universe<Scalar>& k_universe) {
+  const SegmentMoments<Scalar> m = segment_moments(fire(a, b));
+  return {centroid_from_prepared(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
+          centroid_from_prepared(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+}
+
+// The same for inputs in the lower half (inputs_in_lower_half; the note at the top): the
+// same bits with about a third fewer operations.
+template <typename Scalar>
+inline ChannelSchedule<Scalar> schedule_lower_half(const Scalar& a, const Scalar& b,
+                                                   const std::array<Scalar, 3>& lambda_sorted_peaks,
+                                                   const std::array<Scalar, 3>& k_sorted_peaks,
+                                                   const Universe<Scalar>& lambda_universe,
+                                                   const Universe<Scalar>& k_universe) {
+  const SegmentMoments<Scalar> m = segment_moments_lower_half(fire_lower_half(a, b));
+  return {centroid_from_prepared<3>(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
+          centroid_from_prepared<3>(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+}
+
+// The FSMC's per-step call: one firing, both outputs, peaks already prepared. The inputs
+// are clamped here (fire() clamps again, which changes nothing) so that the lower-half test
+// sees what fire() would.
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule_prepared(const Scalar& a, const Scalar& b,
                                                  const std::array<Scalar, 3>& lambda_sorted_peaks,
                                                  const std::array<Scalar, 3>& k_sorted_peaks,
                                                  const Universe<Scalar>& lambda_universe,
                                                  const Universe<Scalar>& k_universe) {
-  const SegmentMoments<Scalar> m = segment_moments(fire(a, b));
-  return {centroid_from_prepared(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
-          centroid_from_prepared(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+  const Scalar zero(0), one(1);
+  const Scalar a_in = fuzzy_detail::clamp_(a, zero, one), b_in = fuzzy_detail::clamp_(b, zero, one);
+  if (inputs_in_lower_half(a_in, b_in))
+    return schedule_lower_half(a_in, b_in, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
+  return schedule_general(a_in, b_in, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
 }
 
 // docs/model.md per-channel scheduler: one firing (same antecedents) feeds both outputs.

@@ -271,7 +271,9 @@ TEST(BatchRollout, WideLanesHoldSmcStatesOnlyOnTheProportionalSurface) {
     for (int m = 0; m < kWideBatchLanes; ++m)
       expect_identical(simulate(smc, s, population[m], nullptr, 1, IndexScope::kSamples), wide[m],
                        name + " member " + std::to_string(m));
-    if (surface == SurfaceKind::kProportional) EXPECT_TRUE(wide[9].nonfinite);  // on ∫e it stays finite for 2 s
+    if (surface == SurfaceKind::kProportional) {
+      EXPECT_TRUE(wide[9].nonfinite);  // on ∫e it stays finite for 2 s
+    }
   }
 }
 

@@ -6,6 +6,8 @@
 // centroid, convexity, closed-form single-term cases, monotonicity and an autodiff check.
 #include "objectives/jet_scalar.hpp"
 #include "controllers/fuzzy_scheduler.hpp"
+#include "controllers/fsmc_lanes.hpp"
+#include "tests/bit_pattern.hpp"
 
 
 #include <fl/Headers.h>
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -369,6 +372,98 @@ TEST(FuzzySchedulerExact, ScheduleSharesOneFiringForBothOutputs) {
     ASSERT_EQ(gs.lambda, centroid_sampled(c.peaks, c.lo, c.hi, w));
     ASSERT_EQ(gs.k, centroid_sampled(d.peaks, d.lo, d.hi, w));
   }
+}
+
+// ----------------------------------------------------------------------------------
+// The lower half (a, b in [+0, 1/2]): a shorter path with the general path's bits
+// ----------------------------------------------------------------------------------
+using testing::bits;
+
+// Inputs on the edges of the lower half and of the input terms' pieces, then uniform ones.
+std::vector<double> lower_half_inputs(std::mt19937_64& rng) {
+  std::vector<double> v = {0.0, std::numeric_limits<double>::denorm_min(), 1e-300, 1e-17, 0.1, 0.25,
+                           0.3, std::nextafter(0.5, 0.0), 0.5};
+  std::uniform_real_distribution<double> half(0.0, 0.5);
+  for (int i = 0; i < 40; ++i) v.push_back(half(rng));
+  return v;
+}
+
+TEST(FuzzySchedulerLowerHalf, SameBitsAsTheGeneralPath) {
+  std::mt19937_64 rng(23);
+  const std::vector<double> inputs = lower_half_inputs(rng);
+  int cases = 0;
+  for (int peak_set = 0; peak_set < 40; ++peak_set) {
+    // random_case supplies peaks (generic, coincident, on an edge) and a universe, some with lo < 0.
+    const Case c = random_case(rng), d = random_case(rng);
+    const Peaks lambda_sorted = prepare_peaks(c.peaks, c.lo, c.hi), k_sorted = prepare_peaks(d.peaks, d.lo, d.hi);
+    const Universe<double> lu{c.lo, c.hi}, ku{d.lo, d.hi};
+    for (const double a : inputs)
+      for (const double b : inputs) {
+        ASSERT_TRUE(inputs_in_lower_half(a, b)) << a << " " << b;
+        const FiringStrengths<double> w = fire(a, b), w_half = fire_lower_half(a, b);
+        ASSERT_EQ(bits(w.low), bits(w_half.low)) << a << " " << b;
+        ASSERT_EQ(bits(w.med), bits(w_half.med)) << a << " " << b;
+        ASSERT_EQ(bits(w.high), bits(w_half.high)) << a << " " << b;
+        const SegmentMoments<double> m = segment_moments(w), m_half = segment_moments_lower_half(w_half);
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_EQ(bits(m.area[k]), bits(m_half.area[k])) << "segment " << k << " at " << a << " " << b;
+          ASSERT_EQ(bits(m.moment[k]), bits(m_half.moment[k])) << "segment " << k << " at " << a << " " << b;
+        }
+        const ChannelSchedule<double> g = schedule_general(a, b, lambda_sorted, k_sorted, lu, ku);
+        const ChannelSchedule<double> h = schedule_lower_half(a, b, lambda_sorted, k_sorted, lu, ku);
+        ASSERT_EQ(bits(g.lambda), bits(h.lambda)) << a << " " << b << " peak set " << peak_set;
+        ASSERT_EQ(bits(g.k), bits(h.k)) << a << " " << b << " peak set " << peak_set;
+        // schedule_prepared takes the lower half here, and schedule() (which prepares the
+        // peaks itself) is the same call.
+        const ChannelSchedule<double> s = schedule(a, b, c.peaks, d.peaks, lu, ku);
+        ASSERT_EQ(bits(g.lambda), bits(s.lambda));
+        ASSERT_EQ(bits(g.k), bits(s.k));
+        ++cases;
+      }
+  }
+  EXPECT_EQ(cases, 40 * 49 * 49);
+}
+
+TEST(FuzzySchedulerLowerHalf, TheTestIsOnTheBitsAndLeavesOutMinusZeroAndNaN) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(inputs_in_lower_half(0.0, 0.5));
+  EXPECT_TRUE(inputs_in_lower_half(std::numeric_limits<double>::denorm_min(), 0.25));
+  for (const double outside : {-0.0, std::nextafter(0.5, 1.0), 1.0, nan, -nan, -0.25, 0.75}) {
+    EXPECT_FALSE(inputs_in_lower_half(outside, 0.25)) << outside;
+    EXPECT_FALSE(inputs_in_lower_half(0.25, outside)) << outside;
+  }
+  // Jets take the general path (a derivative on a value-0 w_H would otherwise be lost).
+  using J = ceres::Jet<double, 2>;
+  EXPECT_FALSE(inputs_in_lower_half(J(0.25, 0), J(0.25, 1)));
+}
+
+// The lane form: true only when every lane of a and of b is inside; an outside value in the
+// first, a middle or the last lane (of either zmm chunk for 16 lanes) makes it false.
+template <int N>
+void check_lane_lower_half() {
+  SCOPED_TRACE(N);
+  using L = Lanes<N>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  L inside(0.25);
+  inside.set(0, 0.0);
+  inside.set(N - 1, 0.5);
+  EXPECT_TRUE(inputs_in_lower_half(inside, inside));
+  for (const double outside : {-0.0, std::nextafter(0.5, 1.0), 1.0, nan, -nan, -0.25})
+    for (const int lane : {0, N / 2, N - 1}) {
+      L x = inside;
+      x.set(lane, outside);
+      EXPECT_FALSE(inputs_in_lower_half(x, inside)) << outside << " in lane " << lane << " of a";
+      EXPECT_FALSE(inputs_in_lower_half(inside, x)) << outside << " in lane " << lane << " of b";
+      EXPECT_EQ(inputs_in_lower_half(x, inside), inputs_in_lower_half(x[lane], 0.25));
+    }
+}
+
+TEST(FuzzySchedulerLowerHalf, LanePacksTakeItOnlyWhenEveryLaneIsInside) {
+  check_lane_lower_half<1>();
+  check_lane_lower_half<2>();
+  check_lane_lower_half<4>();
+  check_lane_lower_half<8>();
+  check_lane_lower_half<16>();
 }
 
 // ----------------------------------------------------------------------------------
