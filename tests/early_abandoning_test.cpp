@@ -135,7 +135,7 @@ TEST(EarlyAbandoning, ALoneMemberAndAThresholdSizeMismatch) {
 // The run with early abandoning against the run without: the same points in the same
 // order, the same bests; values equal except where marked, and a marked value is a lower
 // bound of the exact one. Random search takes the best before each parallel call as every
-// point's threshold; with one batch a call (`options`) its thresholds are the tightest.
+// point's threshold; with one batch a call (`options`) its thresholds are tighter.
 void ExpectSameRun(const std::string& tuner, const tuners::Objective& objective, int budget,
                    const tuners::OptionMap& options = {}) {
   SCOPED_TRACE(tuner + (options.empty() ? "" : " with options"));
@@ -178,8 +178,8 @@ TEST(EarlyAbandoning, PsoAndRandomSearchMakeTheSameRun) {
   for (const std::string name : {"smc", "fsmc"}) {
     const AuvObjective objective(parse_family(name), short_scenario(3.0));
     ExpectSameRun("pso", objective, 400);
-    ExpectSameRun("random_search", objective, 300, {{"batches_per_call", "1"}});
-    ExpectSameRun("random_search", objective, 600);  // the default: four batches a call
+    ExpectSameRun("random_search", objective, 300, {{"points_per_call", "50"}});
+    ExpectSameRun("random_search", objective, 700);  // the default: 256 points a call
   }
 }
 
@@ -287,7 +287,7 @@ TEST(EarlyAbandoning, PsoAndRandomSearchMakeTheSameRunOnAScenarioSet) {
   const Problem robust = make_problem("robust/pid", 1, {"horizon=2"});
   const AuvObjective set(robust.family, robust.scenario, {}, robust.objective);
   ExpectSameRun("pso", set, 300);
-  ExpectSameRun("random_search", set, 200, {{"batches_per_call", "1"}});
+  ExpectSameRun("random_search", set, 200, {{"points_per_call", "50"}});
 }
 
 TEST(EarlyAbandoning, TuneMarksTheBoundsInItsTraceAndSummary) {

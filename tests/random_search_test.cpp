@@ -57,14 +57,14 @@ TEST(random_search, ResultDoesNotDependOnThreadsOrBatchSize) {
   }
 }
 
-// Several batches to a parallel call (the default is four) change only the grouping of the
+// The points per parallel call (the default is 256) change only the grouping of the
 // evaluations: every row, the per-batch curve, the initial cost and the message are those of
 // one batch a call. The curve is checked against the trace itself, batch by batch.
-TEST(random_search, BatchesPerCallChangeNothingButTheGrouping) {
+TEST(random_search, PointsPerCallChangeNothingButTheGrouping) {
   const AnalyticObjective f = Sphere3();
   for (const int budget : {30, 100, 123, 250}) {
     RandomSearchOptions one;
-    one.batches_per_call = 1;
+    one.points_per_call = 50;
     const Summary a = run_random_search(f, RunWith(budget, 5, 2), one);
     const size_t batches = static_cast<size_t>((budget + 49) / 50);
     ASSERT_EQ(a.iteration_best_cost.size(), batches) << "budget " << budget;
@@ -73,9 +73,9 @@ TEST(random_search, BatchesPerCallChangeNothingButTheGrouping) {
       EXPECT_EQ(a.iteration_best_cost[i], a.trace[last_row].best_so_far) << "budget " << budget << " batch " << i;
     }
     EXPECT_EQ(a.initial_cost, a.iteration_best_cost.front());
-    for (const int per_call : {2, 3, 7}) {
+    for (const int per_call : {1, 7, 64, 100, 256}) {  // calls inside a batch, across two, of whole ones
       RandomSearchOptions several;
-      several.batches_per_call = per_call;
+      several.points_per_call = per_call;
       const Summary b = run_random_search(f, RunWith(budget, 5, 2), several);
       ASSERT_EQ(a.trace.size(), b.trace.size());
       for (size_t i = 0; i < a.trace.size(); ++i) {
@@ -83,7 +83,7 @@ TEST(random_search, BatchesPerCallChangeNothingButTheGrouping) {
         EXPECT_EQ(a.trace[i].best_so_far, b.trace[i].best_so_far);
         EXPECT_EQ(a.trace[i].theta, b.trace[i].theta);
       }
-      EXPECT_EQ(a.iteration_best_cost, b.iteration_best_cost) << "budget " << budget << ", " << per_call << " a call";
+      EXPECT_EQ(a.iteration_best_cost, b.iteration_best_cost) << "budget " << budget << ", " << per_call << " points a call";
       EXPECT_EQ(a.initial_cost, b.initial_cost);
       EXPECT_EQ(a.best_cost, b.best_cost);
       EXPECT_EQ(a.best_theta, b.best_theta);
@@ -110,12 +110,12 @@ TEST(random_search, RejectsBadBatchSize) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("batch_size must be >= 1, got 0"));
   }
   RandomSearchOptions p;
-  p.batches_per_call = 0;
+  p.points_per_call = 0;
   try {
     run_random_search(Sphere3(), RunWith(10), p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("batches_per_call must be >= 1, got 0"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("points_per_call must be >= 1, got 0"));
   }
 }
 

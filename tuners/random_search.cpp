@@ -13,8 +13,8 @@ bool RandomSearchOptions::IsValid(std::string* why) const {
     *why = "batch_size must be >= 1, got " + std::to_string(batch_size);
     return false;
   }
-  if (batches_per_call < 1) {
-    *why = "batches_per_call must be >= 1, got " + std::to_string(batches_per_call);
+  if (points_per_call < 1) {
+    *why = "points_per_call must be >= 1, got " + std::to_string(points_per_call);
     return false;
   }
   return true;
@@ -31,16 +31,15 @@ Summary run_random_search(const Objective& objective, const TunerRunOptions& run
   const Eigen::VectorXd& ub = budget.bounds().upper;
   UniformRng rng(run.seed);
 
-  // The best after every batch, kept by the budget in evaluation order (a call may hold
-  // several batches; a budget below one batch is one truncated batch).
+  // The best after every batch, kept by the budget in evaluation order, wherever the calls
+  // begin and end (a budget below one batch is one truncated batch).
   budget.set_best_checkpoints(std::min(options.batch_size, budget.budget()), options.batch_size);
-  const long call_points = static_cast<long>(options.batch_size) * options.batches_per_call;
   std::vector<Eigen::VectorXd> points;
   std::vector<double> values, thresholds;
   while (!budget.exhausted()) {
     // Draw only what will be evaluated: the stream is point-major, so a smaller budget or
     // another batch size gives a prefix of the same sequence of points.
-    const int k = static_cast<int>(std::min<long>(call_points, budget.remaining()));
+    const int k = std::min(options.points_per_call, budget.remaining());
     points.assign(static_cast<size_t>(k), Eigen::VectorXd(n));
     for (Eigen::VectorXd& point : points)
       for (int d = 0; d < n; ++d) point[d] = rng.uniform(lb[d], ub[d]);
@@ -65,7 +64,7 @@ RandomSearchOptions random_search_options(const OptionMap& map) {
   RandomSearchOptions o;
   OptionReader r("random_search", map);
   r.read("batch_size", &o.batch_size);
-  r.read("batches_per_call", &o.batches_per_call);
+  r.read("points_per_call", &o.points_per_call);
   r.finish();
   detail::require_valid(o, "random search options");
   return o;
@@ -73,7 +72,7 @@ RandomSearchOptions random_search_options(const OptionMap& map) {
 }  // namespace
 
 std::vector<TunerEntry> random_search_tuner_entries() {
-  return {{{"random_search", "uniform random points in the box, batches of 50 (--opt batch_size), four to a parallel call (--opt batches_per_call)",
+  return {{{"random_search", "uniform random points in the box, 256 to a parallel call (--opt points_per_call), iterations of 50 (--opt batch_size)",
             false, true, false, false},
            [](const OptionMap& m) { random_search_options(m); },
            [](const Objective& f, const TunerRunOptions& run, const OptionMap& m) {

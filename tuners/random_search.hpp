@@ -1,17 +1,18 @@
 // Uniform random search: the baseline every tuner must beat (docs/tuners.md budget rules).
 //
 // Points are drawn uniformly in the bounds from one UniformRng(seed) in a fixed order
-// (point-major), `batch_size` to a batch, and evaluated in parallel through
-// EvaluationBudget::evaluate_batch, `batches_per_call` batches to a call; the trace is
-// identical for any thread count, batch size or batches per call. The run always spends
-// the whole budget (the last call is truncated to it), so it ends with "budget exhausted".
+// (point-major) and evaluated in parallel through EvaluationBudget::evaluate_batch,
+// `points_per_call` to a call; `batch_size` points make one iteration of the result
+// (initial_cost, iteration_best_cost), whatever the calls. The trace is identical for any
+// thread count, batch size or call size. The run always spends the whole budget (the last
+// call is truncated to it), so it ends with "budget exhausted".
 //
-// Why four batches a call by default: the points do not depend on any value, so a call can
-// hold more than one batch, and the batched rollout packs 200 points into its 16-lane
-// chunks better than 50: on 2 threads 50 points are three chunks of 16 and one of 2, so
+// Why 256 points a call by default: the points do not depend on any value, so a call can
+// hold any number of them, and the batched rollout runs chunks of 16 lanes (4 without
+// AVX-512). 256 is a multiple of 64, so the chunks are full and shared equally on 1, 2 or
+// 4 threads. A call of one batch of 50 is three chunks of 16 and one of 2, so on 2 threads
 // one thread runs two full chunks while the other runs one (README "Benchmarks", the
-// harness row); 200 are twelve chunks of 16 and two of 4, six and one per thread.
-// The batch stays the unit of the result (initial_cost, iteration_best_cost).
+// harness row).
 #pragma once
 
 #include <string>
@@ -22,8 +23,8 @@
 namespace auvtune::tuners {
 
 struct RandomSearchOptions {
-  int batch_size = 50;        // points per batch: the unit of iteration_best_cost
-  int batches_per_call = 4;   // batches per parallel evaluation call; changes only the time
+  int batch_size = 50;        // points per iteration: the unit of iteration_best_cost
+  int points_per_call = 256;  // points per parallel evaluation call; changes only the time
                               // (with early abandoning also which rows are lower bounds:
                               // every point of a call has the best before the call as its
                               // threshold)
