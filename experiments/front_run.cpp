@@ -208,7 +208,7 @@ FrontResult run_front(const FrontRequest& r, const std::filesystem::path& dir,
   ObjectiveSpec itae;
   itae.scenario_set = r.scenario_set;
   const AuvObjective itae_objective(r.family, r.scenario, {}, itae);
-  for (const tuners::FrontPoint& p : result.summary.front) result.itae_validated.push_back(itae_objective.validate(p.theta));
+  for (const tuners::FrontPoint& p : result.summary.front) result.itae_validated.push_back(itae_objective.validate(p.theta, r.threads));
   std::vector<Eigen::VectorXd> mark_values;
   for (FrontMark& m : result.marks) {
     mark_values.push_back(m.values);

@@ -605,7 +605,7 @@ void run_study(const ReproduceOptions& o, json* run_info) {
     Trace fine;
     simulate(r.set->family, scenario, r.theta, &fine, 1);
     write_file_atomically(out / "traces" / (r.set->id + "_zoom.csv"), trace_to_csv(window(fine, zoom_t0, zoom_t1)));
-    validated[i] = AuvObjective(r.set->family, scenario).validate(r.theta);
+    validated[i] = AuvObjective(r.set->family, scenario).validate(r.theta, 1);  // one job of this parallel loop
     const ParameterSpec spec = parameter_spec(r.set->family, scenario);
     const Eigen::VectorXd clamped = r.theta.cwiseMax(spec.lower).cwiseMin(spec.upper);
     clamped_sum[i] = simulate(r.set->family, scenario, clamped).objective;

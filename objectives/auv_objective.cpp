@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "closed_loop/batch_rollout.hpp"
+#include "support/parallel_for.hpp"
 
 namespace auvtune {
 
@@ -182,19 +183,27 @@ double AuvObjective::evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen:
   return evaluate(theta);
 }
 
-tuners::ValidatedCost AuvObjective::validate(const Eigen::VectorXd& theta) const {
+tuners::ValidatedCost AuvObjective::validate(const Eigen::VectorXd& theta, int threads) const {
   tuners::ValidatedCost v;
-  v.values.push_back(evaluate(theta));
-  for (int component = 0; component < 3; ++component) {
-    for (double delta : options_.validation_deltas) {
-      std::vector<double> parts;
-      for (Scenario s : scenarios_) {  // every scenario of the set shifted alike
-        s.pose0[component] += delta;
-        parts.push_back(value_on(s, theta));
-      }
-      v.values.push_back(mean_of(parts));
+  // The value at θ, then one per (component, delta), component-major: independent rollouts,
+  // each written to its own slot, so the values do not depend on `threads`.
+  const std::vector<double>& deltas = options_.validation_deltas;
+  const int shifts = 3 * static_cast<int>(deltas.size());
+  v.values.assign(static_cast<std::size_t>(1 + shifts), 0.0);
+  parallel_for(1 + shifts, threads, [&](int j) {
+    if (j == 0) {
+      v.values[0] = evaluate(theta);
+      return;
     }
-  }
+    const int component = (j - 1) / static_cast<int>(deltas.size());
+    const double delta = deltas[static_cast<std::size_t>((j - 1) % static_cast<int>(deltas.size()))];
+    std::vector<double> parts;
+    for (Scenario s : scenarios_) {  // every scenario of the set shifted alike
+      s.pose0[component] += delta;
+      parts.push_back(value_on(s, theta));
+    }
+    v.values[static_cast<std::size_t>(j)] = mean_of(parts);
+  });
   double sum = 0, lo = v.values[0], hi = v.values[0];
   for (double x : v.values) {
     sum += x;

@@ -61,7 +61,7 @@ class AuvObjective : public tuners::Objective {
   // templated rollout, of the law smoothed by options.gradient_boundary_layer.
   double evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen::VectorXd* gradient) const override;
 
-  tuners::ValidatedCost validate(const Eigen::VectorXd& theta) const override;
+  tuners::ValidatedCost validate(const Eigen::VectorXd& theta, int threads) const override;
 
   // With a scenario set: one part per scenario (its f_s), named by spec().part_labels.
   std::vector<std::string> part_names() const override;

@@ -66,7 +66,7 @@ std::vector<double> PythonProblem::evaluate_batch(const std::vector<Eigen::Vecto
 
 tuners::ValidatedCost PythonProblem::validate(const Eigen::VectorXd& x) const {
   check_point(x.data(), x.size(), "x");
-  return objective_->validate(x);
+  return objective_->validate(x, 1);
 }
 
 Indices<double> PythonProblem::simulate(const Eigen::VectorXd& x, Trace* trace, int trace_every) const {

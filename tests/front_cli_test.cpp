@@ -137,7 +137,7 @@ TEST(FrontCli, EveryFrontPointCarriesItsValidatedItae) {
   for (std::size_t k = 0; k < front.size(); ++k) {
     Eigen::VectorXd theta(static_cast<Eigen::Index>(names.size()));
     for (std::size_t i = 0; i < names.size(); ++i) theta[static_cast<Eigen::Index>(i)] = front.number(k, names[i]);
-    const tuners::ValidatedCost v = itae.validate(theta);
+    const tuners::ValidatedCost v = itae.validate(theta, 1);
     EXPECT_EQ(front.number(k, "itae_validated_mean"), v.mean) << "point " << k;
     EXPECT_EQ(front.number(k, "itae_validated_stddev"), v.stddev) << "point " << k;
     EXPECT_EQ(v.values[0], front.number(k, "itae_sum")) << "the unperturbed rollout is the front's own";

@@ -59,6 +59,36 @@ TEST(SuiteObjectives, PaperAndRealisticKeepTheItaeSumBitForBit) {
   }
 }
 
+// The validated cost: the value at θ, then one value per (pose component, delta) with every
+// scenario's start shifted, component-major — checked against rollouts made here, and the
+// same bits whatever the number of threads that run them.
+TEST(SuiteObjectives, ValidationIsTheValueAndItsShiftedStartsWhateverTheThreads) {
+  const Problem paper = make_problem("paper/fsmc", 1, {"horizon=1"});
+  const AuvObjective o = objective_of(paper);
+  const Eigen::VectorXd theta = centre(paper);
+  const AuvObjectiveOptions defaults;
+  const tuners::ValidatedCost one = o.validate(theta, 1);
+  std::vector<double> expected = {simulate(paper.family, paper.scenario, theta).objective};
+  for (int component = 0; component < 3; ++component)
+    for (const double delta : defaults.validation_deltas) {
+      Scenario shifted = paper.scenario;
+      shifted.pose0[component] += delta;
+      expected.push_back(simulate(paper.family, shifted, theta).objective);
+    }
+  EXPECT_EQ(one.values, expected);
+  ASSERT_EQ(one.values.size(), 1u + 3u * defaults.validation_deltas.size());
+  for (const int threads : {2, 3, 16}) {
+    const tuners::ValidatedCost many = o.validate(theta, threads);
+    EXPECT_EQ(many.values, one.values) << threads << " threads";
+    EXPECT_EQ(many.mean, one.mean);
+    EXPECT_EQ(many.stddev, one.stddev);
+  }
+  // A scenario set (the robust suite's four instances): the same with every scenario shifted.
+  const Problem robust = make_problem("robust/smc", 2, {"horizon=1"});
+  const AuvObjective set = objective_of(robust);
+  EXPECT_EQ(set.validate(centre(robust), 1).values, set.validate(centre(robust), 2).values);
+}
+
 TEST(SuiteObjectives, RobustIsTheMeanOverItsFourRealisticInstancesWithPartsAndBatchesAgree) {
   const Problem p = make_problem("robust/smc", 2, {"horizon=1"});
   ASSERT_EQ(p.set_instances, (std::vector<int>{6, 7, 8, 9}));

@@ -118,9 +118,9 @@ class BrokeredObjective : public Objective {
     member_->pause();
     return inner_.evaluate_with_gradient(theta, gradient);
   }
-  ValidatedCost validate(const Eigen::VectorXd& theta) const override {
+  ValidatedCost validate(const Eigen::VectorXd& theta, int threads) const override {
     member_->pause();
-    return inner_.validate(theta);
+    return inner_.validate(theta, threads);
   }
 
   double evaluate(const Eigen::VectorXd& theta) const override;

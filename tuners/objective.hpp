@@ -101,8 +101,9 @@ class Objective {
     abandoned->assign(population.size(), 0);
   }
 
-  // Validated cost of a point (docs/indices.md); default: the single value, zero spread.
-  virtual ValidatedCost validate(const Eigen::VectorXd& theta) const {
+  // Validated cost of a point (docs/indices.md), its evaluations spread over `threads`
+  // threads (the values do not depend on it); default: the single value, zero spread.
+  virtual ValidatedCost validate(const Eigen::VectorXd& theta, int threads) const {
     ValidatedCost v;
     v.mean = v.min = v.max = evaluate(theta);
     v.values = {v.mean};

@@ -58,8 +58,8 @@ class ForwardingObjective : public Objective {
     return *value;
   }
   // Not counted and not traced; the local runs do not validate (validate = false).
-  ValidatedCost validate(const Eigen::VectorXd& theta) const override {
-    return budget_->objective().validate(theta);
+  ValidatedCost validate(const Eigen::VectorXd& theta, int threads) const override {
+    return budget_->objective().validate(theta, threads);
   }
 
  private:

@@ -89,7 +89,7 @@ Summary finish_summary(EvaluationBudget& budget, const TunerRunOptions& run, std
   s.trace = budget.take_trace();
   budget.finish();
   if (run.validate && budget.has_best()) {
-    s.validated = budget.objective().validate(s.best_theta);
+    s.validated = budget.objective().validate(s.best_theta, run.threads);
     s.has_validated = true;
   }
   return s;
