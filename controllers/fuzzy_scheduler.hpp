@@ -18,7 +18,8 @@
 //
 // Everything is a template on the scalar so ceres::Jet can flow through. Branches are
 // comparisons only (Jet compares the value part), no std:: math is called, and nothing
-// allocates: the per-step path is a few dozen floating-point operations.
+// allocates: one channel's firing and both centroids are about 250 operations, about 150
+// in the lower half (below).
 //
 // ----------------------------------------------------------------------------------
 // Geometry of the exact centroid
