@@ -241,21 +241,29 @@ inline void segment_shape_moments(const Scalar& u, const Scalar& v, Scalar& area
   moment = fall_moment + rise_moment;
 }
 
+// The outer segments' closed forms (both are exactly what segment_shape_moments returns for
+// these (u, v)): (u, v) = (0, v) gives t* = 0 and f = min(v, t), only the rising part;
+// (u, v) = (u, 0) gives t* = 1 and f = min(u, 1 − t), only the falling part.
+template <typename Scalar>
+inline void rising_part_moments(const Scalar& v, Scalar& area, Scalar& moment) {
+  const Scalar one(1);
+  area = fuzzy_detail::ramp_area_(v, one);
+  moment = fuzzy_detail::ramp_moment_(v, one);
+}
+template <typename Scalar>
+inline void falling_part_moments(const Scalar& u, Scalar& area, Scalar& moment) {
+  const Scalar one(1);
+  area = fuzzy_detail::ramp_area_(u, one);
+  moment = area - fuzzy_detail::ramp_moment_(u, one);
+}
+
 template <typename Scalar>
 inline SegmentMoments<Scalar> segment_moments(const FiringStrengths<Scalar>& w) {
   SegmentMoments<Scalar> m;
-  using fuzzy_detail::ramp_area_;
-  using fuzzy_detail::ramp_moment_;
-  const Scalar one(1);
-  // [lo, c_L]: (u, v) = (0, w_L), so t* = 0 and f = min(w_L, t): only the rising part.
-  m.area[0] = ramp_area_(w.low, one);
-  m.moment[0] = ramp_moment_(w.low, one);
-  segment_shape_moments(w.low, w.med, m.area[1], m.moment[1]);    // [c_L, c_M]
-  segment_shape_moments(w.med, w.high, m.area[2], m.moment[2]);   // [c_M, c_H]
-  // [c_H, hi]: (u, v) = (w_H, 0), so t* = 1 and f = min(w_H, 1 − t): only the falling part.
-  // (Both closed forms are exactly what segment_shape_moments returns for these (u, v).)
-  m.area[3] = ramp_area_(w.high, one);
-  m.moment[3] = m.area[3] - ramp_moment_(w.high, one);
+  rising_part_moments(w.low, m.area[0], m.moment[0]);            // [lo, c_L]: (0, w_L)
+  segment_shape_moments(w.low, w.med, m.area[1], m.moment[1]);   // [c_L, c_M]
+  segment_shape_moments(w.med, w.high, m.area[2], m.moment[2]);  // [c_M, c_H]
+  falling_part_moments(w.high, m.area[3], m.moment[3]);          // [c_H, hi]: (w_H, 0)
   return m;
 }
 
@@ -264,18 +272,13 @@ inline SegmentMoments<Scalar> segment_moments(const FiringStrengths<Scalar>& w) 
 // v = +0, segment_shape_moments computes: u > 0: t* = max(1, ½) = 1, R(u, +0) = Rm(u, +0) =
 // +0 and R(+0, ·) = Rm(+0, ·) = +0, so area = R(u, 1) − (+0) + (+0 − (+0)) = R(u, 1) and
 // moment = R(u, 1) − Rm(u, 1) (both > 0, so adding +0 keeps them); u = +0: t* = +0 and
-// every ramp is +0, as is the closed form below. That closed form is segment 3's, with u.
+// every ramp is +0, as is the falling part's closed form, which is what is used here.
 template <typename Scalar>
 inline SegmentMoments<Scalar> segment_moments_lower_half(const FiringStrengths<Scalar>& w) {
   SegmentMoments<Scalar> m;
-  using fuzzy_detail::ramp_area_;
-  using fuzzy_detail::ramp_moment_;
-  const Scalar one(1);
-  m.area[0] = ramp_area_(w.low, one);
-  m.moment[0] = ramp_moment_(w.low, one);
+  rising_part_moments(w.low, m.area[0], m.moment[0]);
   segment_shape_moments(w.low, w.med, m.area[1], m.moment[1]);
-  m.area[2] = ramp_area_(w.med, one);
-  m.moment[2] = m.area[2] - ramp_moment_(w.med, one);
+  falling_part_moments(w.med, m.area[2], m.moment[2]);  // f_{w_M, +0}, as argued above
   m.area[3] = Scalar(0);
   m.moment[3] = Scalar(0);
   return m;
