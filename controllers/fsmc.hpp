@@ -28,17 +28,28 @@
 
 namespace auvtune {
 
-// The scheduler of one channel on the project's scalar types, given prepared peaks
-// (prepare_peaks: clamped to the universe and sorted). The batched rollout overloads this
-// for lane packs (controllers/fsmc_lanes.hpp).
+// Per-channel inputs and prepared peaks (prepare_peaks: clamped to the universe and
+// sorted) of the three channels x, y, ψ.
 template <typename S>
-inline ChannelSchedule<S> fsmc_schedule(const S& a, const S& b, const std::array<S, 3>& lambda_peaks,
-                                        const std::array<S, 3>& k_peaks, const FuzzySettings& fz) {
+using PerChannel = std::array<S, 3>;
+template <typename S>
+using PeaksPerChannel = std::array<std::array<S, 3>, 3>;
+
+// The scheduler of the three channels on the project's scalar types. The batched rollout
+// overloads this for lane packs (controllers/fsmc_lanes.hpp).
+template <typename S>
+inline PerChannel<ChannelSchedule<S>> fsmc_schedule(const PerChannel<S>& a, const PerChannel<S>& b,
+                                                    const PeaksPerChannel<S>& lambda_peaks,
+                                                    const PeaksPerChannel<S>& k_peaks, const FuzzySettings& fz) {
   const Universe<S> lu{S(fz.lambda_lo), S(fz.lambda_hi)};
   const Universe<S> ku{S(fz.k_lo), S(fz.k_hi)};
-  if (fz.centroid == CentroidKind::kSampled)
-    return schedule_sampled(a, b, lambda_peaks, k_peaks, lu, ku, fz.centroid_samples);
-  return schedule_prepared(a, b, lambda_peaks, k_peaks, lu, ku);
+  if (fz.centroid == CentroidKind::kSampled) {
+    PerChannel<ChannelSchedule<S>> out;
+    for (int c = 0; c < 3; ++c)
+      out[c] = schedule_sampled(a[c], b[c], lambda_peaks[c], k_peaks[c], lu, ku, fz.centroid_samples);
+    return out;
+  }
+  return schedule_channels(a, b, lambda_peaks, k_peaks, lu, ku);
 }
 
 template <typename S>
@@ -91,17 +102,21 @@ class Fsmc {
 
   void initial_states(S*) const {}
 
-  // Once per step at t_n: schedule (λ, k) from s and ṡ, held until the next step.
+  // Once per step at t_n: schedule (λ, k) from s and ṡ, held until the next step. Every
+  // channel's inputs first, then one scheduler call for the three (fsmc_schedule).
   void begin_step(const ControlPoint<S>& p, const S*) {
     const TrackingError<S> err = TrackingError<S>::from(p);
+    PerChannel<S> a, b;
     for (int c = 0; c < 3; ++c) {
       const S s = err.e_dot[c] + lambda_[c] * err.e[c];
       const S s_dot = estimate_sdot(c, s, err);
-      const S a = min1(abs_of(s) * S(inv_s_range_[c]));
-      const S b = min1(abs_of(s_dot) * S(inv_sdot_range_[c]));
-      const ChannelSchedule<S> g = fsmc_schedule(a, b, lambda_peaks_[c], k_peaks_[c], fuzzy_);
-      lambda_[c] = lambda_step_max_ > 0.0 ? rate_limited(lambda_[c], g.lambda, lambda_step_max_) : g.lambda;
-      k_[c] = k_step_max_ > 0.0 ? rate_limited(k_[c], g.k, k_step_max_) : g.k;
+      a[c] = min1(abs_of(s) * S(inv_s_range_[c]));
+      b[c] = min1(abs_of(s_dot) * S(inv_sdot_range_[c]));
+    }
+    const PerChannel<ChannelSchedule<S>> g = fsmc_schedule(a, b, lambda_peaks_, k_peaks_, fuzzy_);
+    for (int c = 0; c < 3; ++c) {
+      lambda_[c] = lambda_step_max_ > 0.0 ? rate_limited(lambda_[c], g[c].lambda, lambda_step_max_) : g[c].lambda;
+      k_[c] = k_step_max_ > 0.0 ? rate_limited(k_[c], g[c].k, k_step_max_) : g[c].k;
     }
     first_step_ = false;
   }
@@ -148,7 +163,7 @@ class Fsmc {
   double lowpass_alpha_;                  // α of the lowpass ṡ (SdotKind::kLowpass)
   double lambda_step_max_, k_step_max_;   // rate limits × control interval; 0 = off
   double inv_s_range_[3], inv_sdot_range_[3];
-  std::array<std::array<S, 3>, 3> lambda_peaks_, k_peaks_;
+  PeaksPerChannel<S> lambda_peaks_, k_peaks_;
   Vec3<S> lambda_, k_, s_prev_, sdot_filtered_;
   bool first_step_ = true;
 };

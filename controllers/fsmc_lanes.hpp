@@ -1,6 +1,6 @@
 // The FSMC gain scheduler on lane packs (plant/lanes.hpp), found by ADL from Fsmc<S>::
 // begin_step's unqualified fsmc_schedule() call when S = Lanes<N> (controllers/fsmc.hpp).
-// Exact centroid: the same schedule_prepared() template on lanes (its comparisons are
+// Exact centroid: the same schedule_channels() template on lanes (its comparisons are
 // select()s), so lane l computes the scalar bits; a pack takes the lower-half path
 // (controllers/fuzzy_scheduler.hpp) when every lane's inputs are there, which gives each
 // lane the bits of either path. Sampled centroid (a reference mode with loops and
@@ -43,22 +43,34 @@ inline bool inputs_in_lower_half(const Lanes<N>& a, const Lanes<N>& b) {
 }
 
 template <int N>
-inline ChannelSchedule<Lanes<N>> fsmc_schedule(const Lanes<N>& a, const Lanes<N>& b,
-                                               const std::array<Lanes<N>, 3>& lambda_peaks,
-                                               const std::array<Lanes<N>, 3>& k_peaks, const FuzzySettings& fz) {
+inline PerChannel<ChannelSchedule<Lanes<N>>> fsmc_schedule(const PerChannel<Lanes<N>>& a,
+                                                           const PerChannel<Lanes<N>>& b,
+                                                           const PeaksPerChannel<Lanes<N>>& lambda_peaks,
+                                                           const PeaksPerChannel<Lanes<N>>& k_peaks,
+                                                           const FuzzySettings& fz) {
   using L = Lanes<N>;
   if (fz.centroid == CentroidKind::kExact) {
     const Universe<L> lu{L(fz.lambda_lo), L(fz.lambda_hi)};
     const Universe<L> ku{L(fz.k_lo), L(fz.k_hi)};
-    return schedule_prepared(a, b, lambda_peaks, k_peaks, lu, ku);
+    return schedule_channels(a, b, lambda_peaks, k_peaks, lu, ku);
   }
-  ChannelSchedule<L> out{L(0.0), L(0.0)};
+  PerChannel<ChannelSchedule<L>> out;
   for (int l = 0; l < N; ++l) {
-    const std::array<double, 3> lp{lambda_peaks[0][l], lambda_peaks[1][l], lambda_peaks[2][l]};
-    const std::array<double, 3> kp{k_peaks[0][l], k_peaks[1][l], k_peaks[2][l]};
-    const ChannelSchedule<double> g = fsmc_schedule<double>(a[l], b[l], lp, kp, fz);
-    out.lambda.set(l, g.lambda);
-    out.k.set(l, g.k);
+    PerChannel<double> al, bl;
+    PeaksPerChannel<double> lp, kp;
+    for (int c = 0; c < 3; ++c) {
+      al[c] = a[c][l];
+      bl[c] = b[c][l];
+      for (int t = 0; t < 3; ++t) {
+        lp[c][t] = lambda_peaks[c][t][l];
+        kp[c][t] = k_peaks[c][t][l];
+      }
+    }
+    const PerChannel<ChannelSchedule<double>> g = fsmc_schedule<double>(al, bl, lp, kp, fz);
+    for (int c = 0; c < 3; ++c) {
+      out[c].lambda.set(l, g[c].lambda);
+      out[c].k.set(l, g[c].k);
+    }
   }
   return out;
 }

@@ -79,6 +79,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 #include "plant/scalar_math.hpp"
@@ -139,6 +140,19 @@ inline S ramp_moment_(const S& c, const S& x) {
   return m * x * x * S(0.5) - m * m * m * S(1.0 / 6.0);  // 1/6 rounded once, as S(1)/S(6) would be
 }
 
+// R(c, 1) and Rm(c, 1) for c ∈ [0, 1], the same bits: there min(c, 1) selects c, c·1 = c
+// exactly, and so R(c, 1) = c − c·c·½ and Rm(c, 1) = c·½ − c·c·c·(1/6). (A NaN c gives NaN
+// either way; for ceres::Jet min selects by the value part, so the Jet is c's as well.)
+// Every firing strength is in [0, 1], so the segment closed forms below use these.
+template <typename S>
+inline S ramp_area_to_one_(const S& c) {
+  return c - c * c * S(0.5);
+}
+template <typename S>
+inline S ramp_moment_to_one_(const S& c) {
+  return c * S(0.5) - c * c * c * S(1.0 / 6.0);
+}
+
 }  // namespace fuzzy_detail
 
 // docs/model.md output universe of one output variable (λ ∈ [0.1, 10], k ∈ [0.1, 150]).
@@ -162,12 +176,11 @@ struct FiringStrengths {
 // x ∈ [0, 1] the input terms are Low = max(0, 1−2x), Med = min(2x, 2−2x),
 // High = max(0, 2x−1), identical to tri(0,0,½), tri(0,½,1), tri(½,1,1).
 template <typename Scalar>
-inline FiringStrengths<Scalar> fire(Scalar a, Scalar b) {
+inline FiringStrengths<Scalar> fire(const Scalar& a_in, const Scalar& b_in) {
   using fuzzy_detail::max_;
   using fuzzy_detail::min_;
   const Scalar zero(0), one(1), two(2);
-  a = fuzzy_detail::clamp_(a, zero, one);
-  b = fuzzy_detail::clamp_(b, zero, one);
+  const Scalar a = fuzzy_detail::clamp_(a_in, zero, one), b = fuzzy_detail::clamp_(b_in, zero, one);
   const Scalar a_low = max_(zero, one - two * a), a_med = min_(two * a, two - two * a),
                a_high = max_(zero, two * a - one);
   const Scalar b_low = max_(zero, one - two * b), b_med = min_(two * b, two - two * b),
@@ -187,6 +200,9 @@ inline FiringStrengths<Scalar> fire(Scalar a, Scalar b) {
 // 2x ≤ 1 ≤ 2 − 2x, so max(0, 1 − 2x) and min(2x, 2 − 2x) select 1 − 2x and 2x, and
 // max(0, 2x − 1) selects +0. Every rule with a High antecedent is then min(·, +0) = +0, and
 // max(+0, y) = y for the y ≥ +0 here: w.low is fire()'s, w.med loses its (L,H) rule, w.high = +0.
+// The two remaining rules of each output share their a-term: max(min(x, y), min(x, z)) =
+// min(x, max(y, z)). min and max select an operand, and here every value is a number ≥ +0
+// (never −0 or NaN), so both sides select the same bits.
 template <typename Scalar>
 inline FiringStrengths<Scalar> fire_lower_half(const Scalar& a, const Scalar& b) {
   using fuzzy_detail::max_;
@@ -194,15 +210,16 @@ inline FiringStrengths<Scalar> fire_lower_half(const Scalar& a, const Scalar& b)
   const Scalar one(1), two(2);
   const Scalar a_low = one - two * a, a_med = two * a;
   const Scalar b_low = one - two * b, b_med = two * b;
+  const Scalar b_low_or_med = max_(b_low, b_med);
   FiringStrengths<Scalar> w;
-  w.low = max_(min_(a_low, b_low), min_(a_low, b_med));
-  w.med = max_(min_(a_med, b_low), min_(a_med, b_med));
+  w.low = min_(a_low, b_low_or_med);
+  w.med = min_(a_med, b_low_or_med);
   w.high = Scalar(0);
   return w;
 }
 
-// Whether both inputs (already clamped to [0, 1]) lie in [+0, ½]: a test on the bits, so
-// −0 and NaN are outside (the general path handles them). Only double and lane packs
+// Whether both inputs lie in [+0, ½]: a test on the bits, so −0, negative inputs and NaN
+// are outside (the general path clamps and handles them). Only double and lane packs
 // (controllers/fsmc_lanes.hpp, found by ADL) take the lower half; any other scalar
 // (ceres::Jet) never does, see the note at the top.
 template <typename Scalar>
@@ -232,11 +249,11 @@ inline void segment_shape_moments(const Scalar& u, const Scalar& v, Scalar& area
   // Crossing of the falling part g and the rising part h.
   const Scalar t_star = select(v < u, max_(one - v, half), min_(u, half));
   // Falling part on [0, t*], via s = 1 − t: ∫_{1−t*}^{1} min(u, s) (1, 1−s) ds.
-  const Scalar fall_area = ramp_area_(u, one) - ramp_area_(u, one - t_star);
-  const Scalar fall_moment = fall_area - (ramp_moment_(u, one) - ramp_moment_(u, one - t_star));
+  const Scalar fall_area = ramp_area_to_one_(u) - ramp_area_(u, one - t_star);
+  const Scalar fall_moment = fall_area - (ramp_moment_to_one_(u) - ramp_moment_(u, one - t_star));
   // Rising part on [t*, 1].
-  const Scalar rise_area = ramp_area_(v, one) - ramp_area_(v, t_star);
-  const Scalar rise_moment = ramp_moment_(v, one) - ramp_moment_(v, t_star);
+  const Scalar rise_area = ramp_area_to_one_(v) - ramp_area_(v, t_star);
+  const Scalar rise_moment = ramp_moment_to_one_(v) - ramp_moment_(v, t_star);
   area = fall_area + rise_area;
   moment = fall_moment + rise_moment;
 }
@@ -246,15 +263,13 @@ inline void segment_shape_moments(const Scalar& u, const Scalar& v, Scalar& area
 // (u, v) = (u, 0) gives t* = 1 and f = min(u, 1 − t), only the falling part.
 template <typename Scalar>
 inline void rising_part_moments(const Scalar& v, Scalar& area, Scalar& moment) {
-  const Scalar one(1);
-  area = fuzzy_detail::ramp_area_(v, one);
-  moment = fuzzy_detail::ramp_moment_(v, one);
+  area = fuzzy_detail::ramp_area_to_one_(v);
+  moment = fuzzy_detail::ramp_moment_to_one_(v);
 }
 template <typename Scalar>
 inline void falling_part_moments(const Scalar& u, Scalar& area, Scalar& moment) {
-  const Scalar one(1);
-  area = fuzzy_detail::ramp_area_(u, one);
-  moment = area - fuzzy_detail::ramp_moment_(u, one);
+  area = fuzzy_detail::ramp_area_to_one_(u);
+  moment = area - fuzzy_detail::ramp_moment_to_one_(u);
 }
 
 template <typename Scalar>
@@ -398,20 +413,48 @@ inline ChannelSchedule<Scalar> schedule_lower_half(const Scalar& a, const Scalar
           centroid_from_prepared<3>(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
 }
 
-// The FSMC's per-step call: one firing, both outputs, peaks already prepared. The inputs
-// are clamped here (fire() clamps again, which changes nothing) so that the lower-half test
-// sees what fire() would.
+// One channel's firing, both outputs, peaks already prepared. The lower-half test needs no
+// clamp before it: it is true only for inputs in [+0, ½], which clamping leaves as they are,
+// and the general path clamps in fire().
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule_prepared(const Scalar& a, const Scalar& b,
                                                  const std::array<Scalar, 3>& lambda_sorted_peaks,
                                                  const std::array<Scalar, 3>& k_sorted_peaks,
                                                  const Universe<Scalar>& lambda_universe,
                                                  const Universe<Scalar>& k_universe) {
-  const Scalar zero(0), one(1);
-  const Scalar a_in = fuzzy_detail::clamp_(a, zero, one), b_in = fuzzy_detail::clamp_(b, zero, one);
-  if (inputs_in_lower_half(a_in, b_in))
-    return schedule_lower_half(a_in, b_in, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
-  return schedule_general(a_in, b_in, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
+  if (inputs_in_lower_half(a, b))
+    return schedule_lower_half(a, b, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
+  return schedule_general(a, b, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
+}
+
+// The FSMC's per-step call: every channel's schedule_prepared, the same bits. When all the
+// channels are in the lower half, the work is laid out phase by phase across them (every
+// firing, every channel's moments, then the λ centroids, then the k centroids), so the
+// out-of-order core has the channels' independent chains side by side rather than one
+// channel's long chain at a time: about 5 % of a 16-lane FSMC rollout on the 2-core EPYC.
+template <typename Scalar, std::size_t kChannels>
+inline std::array<ChannelSchedule<Scalar>, kChannels> schedule_channels(
+    const std::array<Scalar, kChannels>& a, const std::array<Scalar, kChannels>& b,
+    const std::array<std::array<Scalar, 3>, kChannels>& lambda_sorted_peaks,
+    const std::array<std::array<Scalar, 3>, kChannels>& k_sorted_peaks, const Universe<Scalar>& lambda_universe,
+    const Universe<Scalar>& k_universe) {
+  std::array<ChannelSchedule<Scalar>, kChannels> out;
+  bool lower_half = true;
+  for (std::size_t c = 0; c < kChannels; ++c) lower_half = lower_half && inputs_in_lower_half(a[c], b[c]);
+  if (!lower_half) {
+    for (std::size_t c = 0; c < kChannels; ++c)
+      out[c] = schedule_prepared(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c], lambda_universe, k_universe);
+    return out;
+  }
+  std::array<FiringStrengths<Scalar>, kChannels> w;
+  for (std::size_t c = 0; c < kChannels; ++c) w[c] = fire_lower_half(a[c], b[c]);
+  std::array<SegmentMoments<Scalar>, kChannels> m;
+  for (std::size_t c = 0; c < kChannels; ++c) m[c] = segment_moments_lower_half(w[c]);
+  for (std::size_t c = 0; c < kChannels; ++c)
+    out[c].lambda = centroid_from_prepared<3>(m[c], lambda_sorted_peaks[c], lambda_universe.lo, lambda_universe.hi);
+  for (std::size_t c = 0; c < kChannels; ++c)
+    out[c].k = centroid_from_prepared<3>(m[c], k_sorted_peaks[c], k_universe.lo, k_universe.hi);
+  return out;
 }
 
 // docs/model.md per-channel scheduler: one firing (same antecedents) feeds both outputs.

@@ -466,6 +466,169 @@ TEST(FuzzySchedulerLowerHalf, LanePacksTakeItOnlyWhenEveryLaneIsInside) {
   check_lane_lower_half<16>();
 }
 
+// R(c, 1) and Rm(c, 1) without the clip, as the segment closed forms use them, against the
+// clipped forms on [0, 1] (edges, the smallest subnormal, random) and NaN.
+TEST(FuzzySchedulerRamps, TheUnclippedRampsToOneAreTheClippedOnesOnTheUnitInterval) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> c = {0.0, std::numeric_limits<double>::denorm_min(), 1e-200, 0.5,
+                           std::nextafter(1.0, 0.0), 1.0, std::numeric_limits<double>::quiet_NaN()};
+  for (int i = 0; i < 1000; ++i) c.push_back(unit(rng));
+  for (const double x : c) {
+    ASSERT_EQ(bits(fuzzy_detail::ramp_area_to_one_(x)), bits(fuzzy_detail::ramp_area_(x, 1.0))) << x;
+    ASSERT_EQ(bits(fuzzy_detail::ramp_moment_to_one_(x)), bits(fuzzy_detail::ramp_moment_(x, 1.0))) << x;
+  }
+}
+
+// Normalised inputs for the per-channel checks: inside the lower half, on and just past its
+// edges, on the input terms' vertices, above ½, and what the FSMC never hands over but the
+// functions must still take (−0, negative, above 1, ±NaN).
+std::vector<double> channel_inputs(std::mt19937_64& rng) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> v = {0.0, -0.0, 0.25, std::nextafter(0.5, 0.0), 0.5, std::nextafter(0.5, 1.0),
+                           0.75, 1.0, -0.25, 1.5, nan, -nan};
+  std::uniform_real_distribution<double> half(0.0, 0.5), unit(0.0, 1.0);
+  for (int i = 0; i < 12; ++i) v.push_back(half(rng));
+  for (int i = 0; i < 4; ++i) v.push_back(unit(rng));
+  return v;
+}
+
+struct ChannelsCase {
+  std::array<double, 3> a, b;
+  std::array<Peaks, 3> lambda_sorted, k_sorted;
+};
+
+// Three channels with peaks from random_case: usually every channel in the lower half (the
+// FSMC's common case), otherwise one channel's inputs drawn from channel_inputs.
+ChannelsCase random_channels(std::mt19937_64& rng, const std::vector<double>& inputs, double lo_l,
+                             double hi_l, double lo_k, double hi_k) {
+  std::uniform_real_distribution<double> half(0.0, 0.5);
+  ChannelsCase c{};
+  for (int ch = 0; ch < 3; ++ch) {
+    c.a[ch] = half(rng);
+    c.b[ch] = half(rng);
+    Case l = random_case(rng), k = random_case(rng);
+    c.lambda_sorted[ch] = prepare_peaks(l.peaks, lo_l, hi_l);
+    c.k_sorted[ch] = prepare_peaks(k.peaks, lo_k, hi_k);
+  }
+  if (rng() % 2 == 0) {
+    const int ch = static_cast<int>(rng() % 3);
+    c.a[ch] = inputs[rng() % inputs.size()];
+    c.b[ch] = inputs[rng() % inputs.size()];
+  }
+  return c;
+}
+
+// schedule_prepared (no clamp of its own, the lower half when both inputs are there) gives
+// schedule_general's bits for any input, and schedule_channels gives every channel's
+// schedule_prepared bits, whether or not all channels are in the lower half.
+TEST(FuzzySchedulerChannels, EveryChannelHasTheBitsOfTheGeneralPath) {
+  std::mt19937_64 rng(41);
+  const std::vector<double> inputs = channel_inputs(rng);
+  const Universe<double> lu{0.1, 10.0}, ku{-5.0, 150.0};
+  for (const double a : inputs)
+    for (const double b : inputs) {
+      const Case c = random_case(rng);
+      const Peaks lp = prepare_peaks(c.peaks, lu.lo, lu.hi), kp = prepare_peaks(c.peaks, ku.lo, ku.hi);
+      const ChannelSchedule<double> g = schedule_general(a, b, lp, kp, lu, ku);
+      const ChannelSchedule<double> p = schedule_prepared(a, b, lp, kp, lu, ku);
+      ASSERT_EQ(bits(g.lambda), bits(p.lambda)) << a << " " << b;
+      ASSERT_EQ(bits(g.k), bits(p.k)) << a << " " << b;
+    }
+  int all_lower = 0, mixed = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const ChannelsCase c = random_channels(rng, inputs, lu.lo, lu.hi, ku.lo, ku.hi);
+    const std::array<ChannelSchedule<double>, 3> out = schedule_channels(c.a, c.b, c.lambda_sorted, c.k_sorted, lu, ku);
+    bool lower = true;
+    for (int ch = 0; ch < 3; ++ch) {
+      lower = lower && inputs_in_lower_half(c.a[ch], c.b[ch]);
+      const ChannelSchedule<double> g = schedule_general(c.a[ch], c.b[ch], c.lambda_sorted[ch], c.k_sorted[ch], lu, ku);
+      ASSERT_EQ(bits(g.lambda), bits(out[ch].lambda)) << "case " << i << " channel " << ch;
+      ASSERT_EQ(bits(g.k), bits(out[ch].k)) << "case " << i << " channel " << ch;
+    }
+    ++(lower ? all_lower : mixed);
+  }
+  // Both branches of schedule_channels were taken, many times.
+  EXPECT_GT(all_lower, 1000);
+  EXPECT_GT(mixed, 1000);
+}
+
+// The same on lane packs: lane l of schedule_channels on Lanes<N> is the double schedule of
+// lane l's inputs, for packs wholly in the lower half and packs with one lane outside it.
+template <int N>
+void check_lane_channels() {
+  SCOPED_TRACE(N);
+  using L = Lanes<N>;
+  std::mt19937_64 rng(N);
+  const std::vector<double> inputs = channel_inputs(rng);
+  const Universe<double> lu{0.1, 10.0}, ku{0.1, 150.0};
+  const Universe<L> lu_l{L(lu.lo), L(lu.hi)}, ku_l{L(ku.lo), L(ku.hi)};
+  for (int pack = 0; pack < 200; ++pack) {
+    std::array<L, 3> a, b;
+    std::array<std::array<L, 3>, 3> lp, kp;
+    std::vector<ChannelsCase> lanes;
+    const bool one_outside = pack % 2 == 1;
+    for (int l = 0; l < N; ++l) {
+      ChannelsCase c = random_channels(rng, inputs, lu.lo, lu.hi, ku.lo, ku.hi);
+      if (!one_outside || l != pack % N)  // every lane inside except possibly one
+        for (int ch = 0; ch < 3; ++ch) {
+          c.a[ch] = std::min(std::abs(c.a[ch]), 0.5);
+          c.b[ch] = std::min(std::abs(c.b[ch]), 0.5);
+          if (std::isnan(c.a[ch])) c.a[ch] = 0.125;
+          if (std::isnan(c.b[ch])) c.b[ch] = 0.125;
+        }
+      else
+        c.a[pack % 3] = 0.75;
+      for (int ch = 0; ch < 3; ++ch) {
+        a[ch].set(l, c.a[ch]);
+        b[ch].set(l, c.b[ch]);
+        for (int t = 0; t < 3; ++t) {
+          lp[ch][t].set(l, c.lambda_sorted[ch][t]);
+          kp[ch][t].set(l, c.k_sorted[ch][t]);
+        }
+      }
+      lanes.push_back(c);
+    }
+    const std::array<ChannelSchedule<L>, 3> out = schedule_channels(a, b, lp, kp, lu_l, ku_l);
+    for (int l = 0; l < N; ++l) {
+      const ChannelsCase& c = lanes[l];
+      const std::array<ChannelSchedule<double>, 3> d = schedule_channels(c.a, c.b, c.lambda_sorted, c.k_sorted, lu, ku);
+      for (int ch = 0; ch < 3; ++ch) {
+        ASSERT_EQ(bits(d[ch].lambda), bits(out[ch].lambda[l])) << "pack " << pack << " lane " << l << " channel " << ch;
+        ASSERT_EQ(bits(d[ch].k), bits(out[ch].k[l])) << "pack " << pack << " lane " << l << " channel " << ch;
+      }
+    }
+  }
+}
+
+TEST(FuzzySchedulerChannels, LanePacksHaveEachLanesBits) {
+  check_lane_channels<1>();
+  check_lane_channels<4>();
+  check_lane_channels<16>();
+}
+
+// Jets never take the lower half: schedule_channels on Jets is schedule_general channel by
+// channel, value and derivative.
+TEST(FuzzySchedulerChannels, JetsTakeTheGeneralPathPerChannel) {
+  using J = ceres::Jet<double, 2>;
+  const Universe<J> lu{J(0.1), J(10.0)}, ku{J(0.1), J(150.0)};
+  const std::array<J, 3> a = {J(0.25, 0), J(0.0, 1), J(0.75)}, b = {J(0.125), J(0.5, 0), J(0.3, 1)};
+  const std::array<std::array<J, 3>, 3> lp = {{{J(1.0), J(4.0, 0), J(8.0)}, {J(0.5), J(0.5), J(9.0)}, {J(2.0), J(3.0), J(3.0, 1)}}};
+  const std::array<std::array<J, 3>, 3> kp = {{{J(10.0), J(40.0), J(90.0, 1)}, {J(5.0, 0), J(60.0), J(150.0)}, {J(0.1), J(20.0), J(30.0)}}};
+  const std::array<ChannelSchedule<J>, 3> out = schedule_channels(a, b, lp, kp, lu, ku);
+  for (int ch = 0; ch < 3; ++ch) {
+    const ChannelSchedule<J> g = schedule_general(a[ch], b[ch], lp[ch], kp[ch], lu, ku);
+    EXPECT_EQ(bits(g.lambda.a), bits(out[ch].lambda.a)) << ch;
+    EXPECT_EQ(bits(g.k.a), bits(out[ch].k.a)) << ch;
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_EQ(bits(g.lambda.v[d]), bits(out[ch].lambda.v[d])) << ch << " " << d;
+      EXPECT_EQ(bits(g.k.v[d]), bits(out[ch].k.v[d])) << ch << " " << d;
+    }
+  }
+  // The derivatives are there to compare: channel 1's λ depends on its a.
+  EXPECT_NE(out[1].lambda.v[1], 0.0);
+}
+
 // ----------------------------------------------------------------------------------
 // Sampled reference mode
 // ----------------------------------------------------------------------------------
