@@ -72,8 +72,8 @@
 // a sum that is not −0, so the general path and schedule_lower_half give the same bits
 // (the step-by-step argument is at schedule_lower_half). On the paper scenario 99 % of an
 // FSMC's channel-steps are in the lower half (16 random θ, every lane at once), so
-// schedule_prepared takes this path whenever both inputs are there — for double and for
-// lane packs (every lane). Not for ceres::Jet: at an input exactly 0 a Jet's w_H can have
+// schedule_prepared (and schedule_channels, channel by channel) takes this path whenever both
+// inputs are there — for double and for lane packs (every lane). Not for ceres::Jet: at an input exactly 0 a Jet's w_H can have
 // value 0 and a non-zero derivative, which the general path keeps.
 #pragma once
 
@@ -388,6 +388,18 @@ struct ChannelSchedule {
   Scalar k;
 };
 
+// Both outputs' centroids from one channel's segment moments (kSegments as in
+// centroid_from_prepared).
+template <int kSegments, typename Scalar>
+inline ChannelSchedule<Scalar> both_centroids(const SegmentMoments<Scalar>& m,
+                                              const std::array<Scalar, 3>& lambda_sorted_peaks,
+                                              const std::array<Scalar, 3>& k_sorted_peaks,
+                                              const Universe<Scalar>& lambda_universe,
+                                              const Universe<Scalar>& k_universe) {
+  return {centroid_from_prepared<kSegments>(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
+          centroid_from_prepared<kSegments>(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+}
+
 // One firing, both outputs, peaks already prepared (prepare_peaks), by the general formulas.
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule_general(const Scalar& a, const Scalar& b,
@@ -395,9 +407,8 @@ inline ChannelSchedule<Scalar> schedule_general(const Scalar& a, const Scalar& b
                                                 const std::array<Scalar, 3>& k_sorted_peaks,
                                                 const Universe<Scalar>& lambda_universe,
                                                 const Universe<Scalar>& k_universe) {
-  const SegmentMoments<Scalar> m = segment_moments(fire(a, b));
-  return {centroid_from_prepared(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
-          centroid_from_prepared(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+  return both_centroids<4>(segment_moments(fire(a, b)), lambda_sorted_peaks, k_sorted_peaks, lambda_universe,
+                           k_universe);
 }
 
 // The same for inputs in the lower half (inputs_in_lower_half; the note at the top): the
@@ -408,9 +419,8 @@ inline ChannelSchedule<Scalar> schedule_lower_half(const Scalar& a, const Scalar
                                                    const std::array<Scalar, 3>& k_sorted_peaks,
                                                    const Universe<Scalar>& lambda_universe,
                                                    const Universe<Scalar>& k_universe) {
-  const SegmentMoments<Scalar> m = segment_moments_lower_half(fire_lower_half(a, b));
-  return {centroid_from_prepared<3>(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
-          centroid_from_prepared<3>(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+  return both_centroids<3>(segment_moments_lower_half(fire_lower_half(a, b)), lambda_sorted_peaks, k_sorted_peaks,
+                           lambda_universe, k_universe);
 }
 
 // One channel's firing, both outputs, peaks already prepared. The lower-half test needs no
@@ -439,11 +449,18 @@ inline std::array<ChannelSchedule<Scalar>, kChannels> schedule_channels(
     const std::array<std::array<Scalar, 3>, kChannels>& k_sorted_peaks, const Universe<Scalar>& lambda_universe,
     const Universe<Scalar>& k_universe) {
   std::array<ChannelSchedule<Scalar>, kChannels> out;
-  bool lower_half = true;
-  for (std::size_t c = 0; c < kChannels; ++c) lower_half = lower_half && inputs_in_lower_half(a[c], b[c]);
-  if (!lower_half) {
+  std::array<bool, kChannels> in_lower_half;  // each channel tested once
+  bool all_in_lower_half = true;
+  for (std::size_t c = 0; c < kChannels; ++c) {
+    in_lower_half[c] = inputs_in_lower_half(a[c], b[c]);
+    all_in_lower_half = all_in_lower_half && in_lower_half[c];
+  }
+  if (!all_in_lower_half) {  // schedule_prepared's choice, channel by channel
     for (std::size_t c = 0; c < kChannels; ++c)
-      out[c] = schedule_prepared(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c], lambda_universe, k_universe);
+      out[c] = in_lower_half[c] ? schedule_lower_half(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c],
+                                                      lambda_universe, k_universe)
+                                : schedule_general(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c],
+                                                   lambda_universe, k_universe);
     return out;
   }
   std::array<FiringStrengths<Scalar>, kChannels> w;
