@@ -73,7 +73,7 @@ function(auvtune_layer name)
 endfunction()
 
 # support/: CSV, number format, all-or-nothing files, ordered parallel-for, data folder.
-auvtune_layer(support SOURCES support/data_dir.cpp DEPS OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+auvtune_layer(support SOURCES support/binary_dir.cpp support/data_dir.cpp DEPS OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 target_compile_definitions(auvtune_support PRIVATE
   AUVTUNE_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/auvtune")
 # paper/: the paper's printed tables, read from paper/*.csv.
@@ -92,12 +92,25 @@ auvtune_layer(closed_loop
 auvtune_layer(tuners
   SOURCES tuners/ceres_tuner.cpp tuners/evaluation_budget.cpp tuners/nlopt_tuner.cpp tuners/pso.cpp tuners/tuner_options.cpp
           tuners/random_search.cpp tuners/trace.cpp tuners/tuner.cpp tuners/tuner_registry.cpp
-          tuners/pagmo_tuner.cpp tuners/pagmo_es.cpp tuners/restart_tuner.cpp tuners/evaluation_broker.cpp
+          tuners/pagmo_catalog.cpp tuners/pagmo_plugin.cpp tuners/restart_tuner.cpp tuners/evaluation_broker.cpp
           tuners/non_dominated_set.cpp tuners/hypervolume.cpp tuners/multi_objective_budget.cpp
-          tuners/multi_objective_tuner.cpp tuners/multi_objective_registry.cpp tuners/pagmo_multi_objective.cpp
+          tuners/multi_objective_tuner.cpp tuners/multi_objective_registry.cpp
   DEPS auvtune_support Eigen3::Eigen OpenMP::OpenMP_CXX NLopt::nlopt Ceres::ceres)
-# pagmo's headers (and the Boost ones they pull in) stay inside tuners/pagmo_*.cpp.
-target_link_libraries(auvtune_tuners PRIVATE Pagmo::pagmo)
+# pagmo2 in a plugin, libauvtune_pagmo.so, loaded by the first pagmo tuner run (tuners/pagmo_plugin.hpp):
+# linking libpagmo costs every process its static initialisers, about 50 ms. The plugin holds
+# tuners/pagmo_*.cpp (pagmo's headers, and the Boost ones they pull in, stay there), links its own
+# private copy of the pagmo-free layers it calls, and exports nothing but its two C functions.
+file(RELATIVE_PATH AUVTUNE_PLUGIN_BIN_RELPATH "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}/auvtune")
+target_compile_definitions(auvtune_tuners PRIVATE AUVTUNE_PLUGIN_VERSION="${PROJECT_VERSION}"
+  AUVTUNE_PLUGIN_BIN_RELPATH="${AUVTUNE_PLUGIN_BIN_RELPATH}"
+  AUVTUNE_INSTALL_PLUGINDIR="${CMAKE_INSTALL_FULL_LIBDIR}/auvtune")
+add_library(auvtune_pagmo MODULE tuners/pagmo_plugin_exports.cpp tuners/pagmo_tuner.cpp tuners/pagmo_es.cpp
+            tuners/pagmo_multi_objective.cpp tuners/pagmo_hypervolume.cpp)
+target_link_libraries(auvtune_pagmo PRIVATE auvtune_tuners Pagmo::pagmo)
+target_compile_definitions(auvtune_pagmo PRIVATE AUVTUNE_PLUGIN_VERSION="${PROJECT_VERSION}")
+set_target_properties(auvtune_pagmo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(auvtune_pagmo PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,--as-needed)
 # pagmo's CMA-ES and xNES objects hold Eigen arrays allocated inside libpagmo, which Debian
 # builds for the x86-64 baseline: the file that destroys them must allocate as libpagmo does
 # (tuners/pagmo_es.cpp says why). The later -march wins over AUVTUNE_ARCH's.
@@ -139,6 +152,7 @@ target_compile_definitions(auvtune_cli PRIVATE AUVTUNE_VERSION="${PROJECT_VERSIO
 
 add_executable(auvtune cli/main.cpp)
 target_link_libraries(auvtune PRIVATE auvtune_cli)
+add_dependencies(auvtune auvtune_pagmo)
 
 # The data the programs read at run time, copied beside the binaries of the build tree
 # (support/data_dir.hpp looks in <binary dir>/share/auvtune).
@@ -191,6 +205,10 @@ if(AUVTUNE_BUILD_PYTHON)
   file(RELATIVE_PATH AUVTUNE_MODULE_DATA_RELPATH "/prefix/${AUVTUNE_PYTHON_INSTALL_DIR}"
        "/prefix/${CMAKE_INSTALL_DATADIR}/auvtune")
   target_compile_definitions(auvtune_support PRIVATE AUVTUNE_MODULE_DATA_RELPATH="${AUVTUNE_MODULE_DATA_RELPATH}")
+  # And the pagmo plugin (tuners/pagmo_plugin.hpp).
+  file(RELATIVE_PATH AUVTUNE_MODULE_PLUGIN_RELPATH "/prefix/${AUVTUNE_PYTHON_INSTALL_DIR}"
+       "/prefix/${CMAKE_INSTALL_LIBDIR}/auvtune")
+  target_compile_definitions(auvtune_tuners PRIVATE AUVTUNE_MODULE_PLUGIN_RELPATH="${AUVTUNE_MODULE_PLUGIN_RELPATH}")
   add_subdirectory(python)
 endif()
 
@@ -205,6 +223,7 @@ endforeach()
 install(TARGETS ${AUVTUNE_TARGETS} EXPORT auvtuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS auvtune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS auvtune_pagmo LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/auvtune)
 foreach(dir support paper plant controllers closed_loop tuners objectives problems experiments reports cli)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/auvtune/${dir}
           FILES_MATCHING PATTERN "*.hpp")
@@ -254,7 +273,7 @@ if(AUVTUNE_BUILD_TESTS)
     target_include_directories(${name} PRIVATE ${FUZZYLITE_INCLUDE})
     target_compile_definitions(${name} PRIVATE AUVTUNE_BINARY="$<TARGET_FILE:auvtune>"
                                AUVTUNE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${name} auvtune)
+    add_dependencies(${name} auvtune auvtune_pagmo)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
   find_package(Python3 COMPONENTS Interpreter REQUIRED)

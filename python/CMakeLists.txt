@@ -3,6 +3,7 @@
 pybind11_add_module(auvtune_python MODULE NO_EXTRAS
   module.cpp python_problem.cpp python_run.cpp)
 target_link_libraries(auvtune_python PRIVATE auvtune_experiments)
+add_dependencies(auvtune_python auvtune_pagmo)  # loaded from beside build/python (tuners/pagmo_plugin.hpp)
 target_compile_definitions(auvtune_python PRIVATE AUVTUNE_VERSION="${PROJECT_VERSION}")
 set_target_properties(auvtune_python PROPERTIES
   OUTPUT_NAME auvtune

@@ -1,11 +1,11 @@
 #include "support/data_dir.hpp"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "support/binary_dir.hpp"
 
 #ifndef AUVTUNE_MODULE_DATA_RELPATH
 #define AUVTUNE_MODULE_DATA_RELPATH ""
@@ -24,16 +24,6 @@ bool holds_data(const fs::path& dir) {
   return fs::is_regular_file(dir / "paper" / "table4.csv", ec);
 }
 
-// The folder of the binary or shared object that contains this function.
-fs::path own_binary_dir() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&own_binary_dir), &info) == 0 || info.dli_fname == nullptr) return {};
-  std::error_code ec;
-  fs::path p = fs::canonical(fs::path(info.dli_fname), ec);
-  if (ec) p = fs::path(info.dli_fname);
-  return p.parent_path();
-}
-
 }  // namespace
 
 fs::path data_dir() {
@@ -43,7 +33,7 @@ fs::path data_dir() {
     if (holds_data(dir)) return dir;
     throw std::runtime_error("AUVTUNE_DATA_DIR='" + dir.string() + "' holds no paper/table4.csv");
   }
-  const fs::path bin = own_binary_dir();
+  const fs::path bin = linked_binary_dir();
   if (!bin.empty()) {
     tried.push_back(bin / "share" / "auvtune");
     tried.push_back(bin.parent_path() / "share" / "auvtune");

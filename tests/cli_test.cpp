@@ -347,6 +347,51 @@ TEST(Cli, VersionPrintsTheProjectVersionAndExitsZero) {
   EXPECT_NE(bad.output.find("AUVTUNE_LANES='eight'"), std::string::npos) << bad.output;
 }
 
+// pagmo is a plugin loaded by the first pagmo tuner: a run of any other tuner never
+// touches it (so a plugin path that cannot load does not matter there), a pagmo run names
+// the bad path and exits 2 before writing anything, and a library that is not the plugin
+// is refused as such.
+TEST(Cli, PagmoPluginIsLoadedOnlyByPagmoTunersAndABadPathIsNamed) {
+  const std::string tune = " " + std::string(AUVTUNE_BINARY) + " tune --controller smc --budget 20 --threads 1 --set horizon=1 ";
+  const std::filesystem::path out = kScratch / "plugin_runs";
+  std::filesystem::create_directories(out);
+  const CliRun pso = auvtune::testing::run_shell("AUVTUNE_PAGMO_PLUGIN=/nonexistent/libauvtune_pagmo.so" + tune +
+                                                 "--tuner pso --out " + (out / "pso").string());
+  EXPECT_EQ(pso.exit_code, 0) << pso.output;
+  const CliRun list = auvtune::testing::run_shell("AUVTUNE_PAGMO_PLUGIN=/nonexistent/libauvtune_pagmo.so " +
+                                                  std::string(AUVTUNE_BINARY) + " tune --list-tuners");
+  EXPECT_EQ(list.exit_code, 0) << list.output;
+  EXPECT_NE(list.output.find("pagmo:cmaes"), std::string::npos) << list.output;
+
+  const CliRun missing = auvtune::testing::run_shell("AUVTUNE_PAGMO_PLUGIN=/nonexistent/libauvtune_pagmo.so" + tune +
+                                                     "--tuner pagmo:de --out " + (out / "de").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("AUVTUNE_PAGMO_PLUGIN='/nonexistent/libauvtune_pagmo.so'"), std::string::npos)
+      << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "de"));
+
+  // A shared library that every process has loaded, but not the plugin.
+  std::string libc;
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);)
+    if (const std::size_t at = line.find("/libc.so"); at != std::string::npos) {
+      libc = line.substr(line.find('/'));
+      break;
+    }
+  ASSERT_FALSE(libc.empty());
+  const CliRun foreign = auvtune::testing::run_shell("AUVTUNE_PAGMO_PLUGIN=" + libc + tune +
+                                                     "--tuner pagmo:de --out " + (out / "de").string());
+  EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
+  EXPECT_NE(foreign.output.find("not an auvtune pagmo plugin"), std::string::npos) << foreign.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "de"));
+
+  // Without the variable, the build tree's plugin beside the binary.
+  const CliRun de = auvtune::testing::run_shell("env -u AUVTUNE_PAGMO_PLUGIN" + tune + "--tuner pagmo:de --out " +
+                                                (out / "de").string());
+  EXPECT_EQ(de.exit_code, 0) << de.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "de" / "summary.json"));
+}
+
 }  // namespace
 
 namespace {

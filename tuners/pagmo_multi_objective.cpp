@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "tuners/multi_objective_registry.hpp"
+#include "tuners/pagmo_plugin.hpp"
 #include "tuners/tuner_options.hpp"
 #include "tuners/pagmo_common.hpp"
 #include "tuners/uniform_rng.hpp"
@@ -353,7 +353,7 @@ MultiObjectiveSummary run_pagmo_multi_objective(const MultiObjective& objective,
   return detail::finish_multi_objective_summary(budget, a.name, reason, message, size, static_cast<int>(generations));
 }
 
-std::vector<MultiObjectiveTunerEntry> pagmo_multi_objective_tuner_entries() {
+std::vector<MultiObjectiveTunerEntry> pagmo_backend_multi_objective_tuner_entries() {
   std::vector<MultiObjectiveTunerEntry> out;
   for (const Algorithm& a : kAlgorithms) {
     const Algorithm* algorithm = &a;

@@ -67,6 +67,7 @@
 #include "tuners/objective.hpp"
 #include "tuners/pagmo_options.hpp"
 #include "tuners/tuner.hpp"
+#include "tuners/tuner_options.hpp"
 
 namespace auvtune::tuners {
 
@@ -87,5 +88,10 @@ const std::vector<PagmoAlgorithmInfo>& pagmo_algorithms();
 // `population` below what the algorithm needs; rethrows the objective's exceptions.
 Summary run_pagmo(const Objective& objective, const TunerRunOptions& run,
                   const PagmoOptions& options = {});
+
+// The Options of "pagmo:<algorithm>" from `--opt key=value` pairs (the keys its entry of
+// pagmo_algorithms() lists). Throws std::invalid_argument naming an unknown key, a bad value
+// or a value pagmo would reject.
+PagmoOptions pagmo_options(const std::string& algorithm, const OptionMap& map);
 
 }  // namespace auvtune::tuners

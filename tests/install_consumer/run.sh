@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build tree into a fresh prefix, builds the consumer project against it with
 # find_package(auvtune), runs it from outside both trees, and checks that every family's
-# ITAE sum equals what the installed `auvtune simulate` prints for the same θ. With a Python
+# ITAE sum equals what the installed `auvtune simulate` prints for the same θ, and that the
+# installed CLI runs a pagmo tuner (its plugin found in the prefix). With a Python
 # interpreter and the module's install folder (relative to the prefix) as arguments 3 and 4,
 # also imports the installed Python module with only PYTHONPATH set (no AUVTUNE_DATA_DIR)
 # and checks its objective against the installed CLI's.
@@ -27,6 +28,11 @@ if got != want:
 print(f"{family}: consumer == installed CLI ({got!r})")
 PY
 done <<< "$out"
+# The installed CLI finds the installed pagmo plugin (<prefix>/<libdir>/auvtune) from its own folder.
+env -u AUVTUNE_DATA_DIR -u AUVTUNE_PAGMO_PLUGIN "$work/prefix/bin/auvtune" tune --controller smc --tuner pagmo:de \
+  --budget 20 --threads 1 --set horizon=1 --out "$work/de" >/dev/null
+[ -f "$work/de/summary.json" ] || { echo "the installed CLI wrote no pagmo:de run" >&2; exit 1; }
+echo "pagmo:de: the installed CLI loaded the installed plugin"
 if [ -n "$python" ]; then
   want="$(env -u AUVTUNE_DATA_DIR "$work/prefix/bin/auvtune" simulate --problem paper/smc --params centre --set horizon=2 --json |
           python3 -c 'import json,sys; print(repr(json.load(sys.stdin)["objective"]))')"
