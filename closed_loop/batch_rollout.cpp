@@ -136,7 +136,7 @@ int batch_lane_width() {
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population, int threads,
                                             IndexScope scope, const std::vector<double>* abandon_above,
-                                            int lane_width) {
+                                            int lane_width, const std::vector<Vec3<double>>* pose0) {
   if (lane_width == 0) lane_width = batch_lane_width();
   if (lane_width != kBatchLanes && !(lane_width == kWideBatchLanes && wide_lanes_supported()))
     throw std::invalid_argument("simulate_batch: lane width " + std::to_string(lane_width) + " is not available here (" +
@@ -145,6 +145,9 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   for (const Eigen::VectorXd& theta : population) check_parameters(family, scenario, theta);
   if (abandon_above != nullptr && abandon_above->size() != population.size())
     throw std::invalid_argument("simulate_batch: " + std::to_string(abandon_above->size()) + " thresholds for " +
+                                std::to_string(population.size()) + " members");
+  if (pose0 != nullptr && pose0->size() != population.size())
+    throw std::invalid_argument("simulate_batch: " + std::to_string(pose0->size()) + " initial poses for " +
                                 std::to_string(population.size()) + " members");
   const int members = static_cast<int>(population.size());
   std::vector<Indices<double>> out(population.size());
@@ -170,7 +173,13 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   // Each unit writes only its own members' results (support/parallel_for.hpp).
   parallel_for(units, threads, [&](int u) {
     if (!has_lanes_path(family)) {
-      out[u] = simulate(family, scenario, population[u], nullptr, 1, scope);
+      if (pose0 == nullptr) {
+        out[u] = simulate(family, scenario, population[u], nullptr, 1, scope);
+      } else {
+        Scenario started = scenario;
+        started.pose0 = (*pose0)[static_cast<size_t>(u)];
+        out[u] = simulate(family, started, population[u], nullptr, 1, scope);
+      }
       return;
     }
     const BatchChunk& c = chunks[u];
@@ -179,6 +188,7 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
     LaneInputs inputs;
     inputs.abandon_above = abandon_above != nullptr ? abandon_above->data() + c.begin : nullptr;
     inputs.disturbance_table = disturbance.empty() ? nullptr : disturbance.data();
+    inputs.pose0 = pose0 != nullptr ? pose0->data() + c.begin : nullptr;
     family->simulate_lanes(scenario, theta, c.count, c.width, scope, &out[c.begin], inputs);
   });
   for (Indices<double>& r : out) score_nonfinite_objective(&r);  // as simulate() does

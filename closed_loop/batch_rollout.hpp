@@ -144,6 +144,9 @@ AUVTUNE_FLATTEN void rollout_lanes_with(const Scenario& scenario, const double* 
   const long steps = scenario.steps();
   IndexAccumulator<L, kStages> acc(scenario.step_s, steps);
   State x = loop.initial_state();
+  if (inputs.pose0 != nullptr)  // the value a scenario with that pose0 starts from, lane by lane
+    for (int i = 0; i < 3; ++i)
+      for (int l = 0; l < N; ++l) x[i].set(l, inputs.pose0[l < lanes_used ? l : 0][i]);
   Mask alive = Mask::all(true);
   const Mask real = Mask::first(lanes_used);  // lanes that carry a population member (not padding)
   Mask watched = Mask::all(false);  // lanes with a threshold that can abandon
@@ -249,11 +252,14 @@ void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, in
 // A lone tail member then runs on 2 lanes, not the scalar rollout, so whether a member stops
 // depends on its θ and threshold only, not on the batch. Families without lanes never stop.
 // Defined in closed_loop/batch_rollout.cpp.
+// With `pose0` (one per member), member i starts from (*pose0)[i] instead of the scenario's
+// pose0: bit-identical to simulate() on the scenario with that pose0 (validation's shifted
+// starts of one θ run as one batch).
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population,
                                             int threads, IndexScope scope = IndexScope::kStages,
                                             const std::vector<double>* abandon_above = nullptr,
-                                            int lane_width = 0);
+                                            int lane_width = 0, const std::vector<Vec3<double>>* pose0 = nullptr);
 
 // Whether simulate_batch runs `family` across SIMD lanes (otherwise it falls back to one
 // scalar simulate() per member, still over `threads` threads, with the same results).

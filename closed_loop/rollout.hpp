@@ -68,6 +68,7 @@ inline Vec3<double> process_disturbance(const Disturbance& d, long n) {
 struct LaneInputs {
   const double* abandon_above = nullptr;            // one threshold per lane used (early abandoning), or null
   const Vec3<double>* disturbance_table = nullptr;  // E(t_n), n = 0..N−1 (process_disturbance), or null
+  const Vec3<double>* pose0 = nullptr;              // ζ(0) of each lane used, or null: the scenario's pose0
 };
 
 // Whether Controller's ODE states keep their initial values on this scenario: their rate is

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "closed_loop/batch_rollout.hpp"
-#include "support/parallel_for.hpp"
 
 namespace auvtune {
 
@@ -185,25 +184,25 @@ double AuvObjective::evaluate_with_gradient(const Eigen::VectorXd& theta, Eigen:
 
 tuners::ValidatedCost AuvObjective::validate(const Eigen::VectorXd& theta, int threads) const {
   tuners::ValidatedCost v;
-  // The value at θ, then one per (component, delta), component-major: independent rollouts,
-  // each written to its own slot, so the values do not depend on `threads`.
+  // The value at θ, then one per (component, delta), component-major, every scenario of the
+  // set shifted alike. Per scenario, all of them run as one batch of θ from their own starts
+  // (simulate_batch's pose0): each value is bit-identical to its own rollout, so the values
+  // depend neither on `threads` nor on how the batch is cut.
   const std::vector<double>& deltas = options_.validation_deltas;
-  const int shifts = 3 * static_cast<int>(deltas.size());
-  v.values.assign(static_cast<std::size_t>(1 + shifts), 0.0);
-  parallel_for(1 + shifts, threads, [&](int j) {
-    if (j == 0) {
-      v.values[0] = evaluate(theta);
-      return;
-    }
-    const int component = (j - 1) / static_cast<int>(deltas.size());
-    const double delta = deltas[static_cast<std::size_t>((j - 1) % static_cast<int>(deltas.size()))];
-    std::vector<double> parts;
-    for (Scenario s : scenarios_) {  // every scenario of the set shifted alike
-      s.pose0[component] += delta;
-      parts.push_back(value_on(s, theta));
-    }
-    v.values[static_cast<std::size_t>(j)] = mean_of(parts);
-  });
+  const std::size_t count = 1 + 3 * deltas.size();
+  std::vector<std::vector<double>> parts(count);
+  for (const Scenario& s : scenarios_) {
+    std::vector<Vec3<double>> starts(count, s.pose0);
+    for (std::size_t j = 1; j < count; ++j)
+      starts[j][static_cast<Eigen::Index>((j - 1) / deltas.size())] += deltas[(j - 1) % deltas.size()];
+    const std::vector<Eigen::VectorXd> same(count, theta);
+    const std::vector<Indices<double>> r =
+        simulate_batch(family_, s, same, threads, IndexScope::kSamples, nullptr, 0, &starts);
+    for (std::size_t j = 0; j < count; ++j)
+      parts[j].push_back(uses_effort_ ? scenario_value(objective_, r[j]) : r[j].objective);
+  }
+  v.values.resize(count);
+  for (std::size_t j = 0; j < count; ++j) v.values[j] = mean_of(parts[j]);
   double sum = 0, lo = v.values[0], hi = v.values[0];
   for (double x : v.values) {
     sum += x;

@@ -188,6 +188,43 @@ TEST_P(BatchRollout, WideLanesMatchSimulateAndTheFourLanePath) {
   }
 }
 
+// Members with their own start (simulate_batch's pose0, what validation's shifted starts
+// use): each equals simulate() on the scenario with that pose0, on the 16-lane path where
+// there is one, the 4-lane path, the stage scope, and every tail width down to a lone
+// member (the scalar rollout); a mismatched count is refused.
+TEST_P(BatchRollout, MembersWithTheirOwnStartMatchSimulateFromThatStart) {
+  const auto [family, mode] = GetParam();
+  Scenario s = short_disturbed(mode);
+  s.horizon_s = 0.5;
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> shift(-0.5, 0.5);
+  std::vector<int> widths = {kBatchLanes};
+  if (wide_lanes_supported()) widths.push_back(kWideBatchLanes);
+  for (int size : {1, 2, 3, kWideBatchLanes + 3}) {
+    std::vector<Eigen::VectorXd> population = random_population(family, s, size, 200 + size);
+    if (size > 2) population[1] = population[0];  // one θ from two starts
+    std::vector<Vec3<double>> starts;
+    for (int m = 0; m < size; ++m)
+      starts.push_back(s.pose0 + Vec3<double>(shift(rng), shift(rng), shift(rng)));
+    for (const int width : widths)
+      for (const IndexScope scope : {IndexScope::kSamples, IndexScope::kStages}) {
+        const std::vector<Indices<double>> batched =
+            simulate_batch(family, s, population, 2, scope, nullptr, width, &starts);
+        ASSERT_EQ(batched.size(), population.size());
+        for (int m = 0; m < size; ++m) {
+          Scenario started = s;
+          started.pose0 = starts[static_cast<size_t>(m)];
+          expect_identical(simulate(family, started, population[m], nullptr, 1, scope), batched[m],
+                           "size " + std::to_string(size) + " width " + std::to_string(width) + " member " +
+                               std::to_string(m));
+        }
+      }
+  }
+  const std::vector<Eigen::VectorXd> two = random_population(family, s, 2, 7);
+  const std::vector<Vec3<double>> one_start = {s.pose0};
+  EXPECT_THROW(simulate_batch(family, s, two, 1, IndexScope::kSamples, nullptr, 0, &one_start), std::invalid_argument);
+}
+
 std::string param_name(const ::testing::TestParamInfo<BatchRollout::ParamType>& info) {
   return family_name(std::get<0>(info.param)) +
          (std::get<1>(info.param) == ControllerMode::kContinuous ? "_continuous" : "_sampled");

@@ -83,10 +83,21 @@ TEST(SuiteObjectives, ValidationIsTheValueAndItsShiftedStartsWhateverTheThreads)
     EXPECT_EQ(many.mean, one.mean);
     EXPECT_EQ(many.stddev, one.stddev);
   }
-  // A scenario set (the robust suite's four instances): the same with every scenario shifted.
+  // A scenario set (the robust suite's four instances): the same with every scenario shifted,
+  // each value the set's mean, as the scalar evaluate() of a set shifted here gives it.
   const Problem robust = make_problem("robust/smc", 2, {"horizon=1"});
   const AuvObjective set = objective_of(robust);
-  EXPECT_EQ(set.validate(centre(robust), 1).values, set.validate(centre(robust), 2).values);
+  ASSERT_GT(robust.objective.scenario_set.size(), 1u);
+  std::vector<double> set_expected = {set.evaluate(centre(robust))};
+  for (int component = 0; component < 3; ++component)
+    for (const double delta : defaults.validation_deltas) {
+      Problem shifted = robust;
+      shifted.scenario.pose0[component] += delta;
+      for (Scenario& s : shifted.objective.scenario_set) s.pose0[component] += delta;
+      set_expected.push_back(objective_of(shifted).evaluate(centre(robust)));
+    }
+  EXPECT_EQ(set.validate(centre(robust), 1).values, set_expected);
+  EXPECT_EQ(set.validate(centre(robust), 2).values, set_expected);
 }
 
 TEST(SuiteObjectives, RobustIsTheMeanOverItsFourRealisticInstancesWithPartsAndBatchesAgree) {
