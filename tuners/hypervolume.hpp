@@ -7,7 +7,8 @@
 // λ the Lebesgue measure (an area for two objectives), z the scales (> 0, in the
 // objectives' units), r the reference point in scaled units. Points that do not strictly
 // dominate r add nothing and are left out (pagmo refuses them). Computed by pagmo2's
-// pagmo::hypervolume (exact; for two objectives its sweep algorithm). HV never decreases
+// pagmo::hypervolume (exact; for two objectives its sweep algorithm), in the pagmo plugin
+// (tuners/pagmo_plugin.hpp; defined in pagmo_hypervolume.cpp). HV never decreases
 // when points are added, and depends on the non-dominated points of P only.
 #pragma once
 

@@ -1,5 +1,6 @@
 // pagmo2 (2.18) multi-objective algorithms as tuners: "nsga2", "moead", "nspso"
-// (docs/tuners.md section 6).
+// (docs/tuners.md section 6). Defined in the pagmo plugin, loaded at the first call
+// (tuners/pagmo_plugin.hpp).
 //
 // - Problem. A pagmo user-defined problem with get_nobj() = m whose fitness is one evaluation
 //   of the MultiObjectiveBudget (counted, projected into the box, traced, offered to the

@@ -44,7 +44,7 @@ std::vector<fs::path> plugin_candidates() {
     for (const char* rel : {AUVTUNE_PLUGIN_BIN_RELPATH, AUVTUNE_MODULE_PLUGIN_RELPATH})
       if (*rel != '\0') out.push_back((bin / rel / kPluginFile).lexically_normal());
   }
-  if (std::string(AUVTUNE_INSTALL_PLUGINDIR).size() > 0) out.push_back(fs::path(AUVTUNE_INSTALL_PLUGINDIR) / kPluginFile);
+  if (*AUVTUNE_INSTALL_PLUGINDIR != '\0') out.push_back(fs::path(AUVTUNE_INSTALL_PLUGINDIR) / kPluginFile);
   return out;
 }
 

@@ -1,5 +1,7 @@
 // pagmo2 (2.18) algorithms as tuners: "pagmo:cmaes", "pagmo:de", ... and "pagmo:ipop_cmaes"
-// (CMA-ES restarted with a doubled population each time).
+// (CMA-ES restarted with a doubled population each time). Defined in the pagmo plugin,
+// loaded at the first call (tuners/pagmo_plugin.hpp); pagmo_algorithms() is plain data
+// (pagmo_catalog.cpp) and loads nothing.
 //
 // - Problem. A pagmo user-defined problem whose fitness is one evaluation of the
 //   EvaluationBudget (counted, projected into the box, traced); its bounds are the
