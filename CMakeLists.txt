@@ -99,7 +99,7 @@ auvtune_layer(tuners
 # pagmo2 in a plugin, libauvtune_pagmo.so, loaded by the first pagmo tuner run (tuners/pagmo_plugin.hpp):
 # linking libpagmo costs every process its static initialisers, about 50 ms. The plugin holds
 # tuners/pagmo_*.cpp (pagmo's headers, and the Boost ones they pull in, stay there), links its own
-# private copy of the pagmo-free layers it calls, and exports nothing but its two C functions.
+# private copy of the pagmo-free layers it calls, and exports none of auvtune's symbols but its two C functions.
 file(RELATIVE_PATH AUVTUNE_PLUGIN_BIN_RELPATH "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}/auvtune")
 target_compile_definitions(auvtune_tuners PRIVATE AUVTUNE_PLUGIN_VERSION="${PROJECT_VERSION}"
   AUVTUNE_PLUGIN_BIN_RELPATH="${AUVTUNE_PLUGIN_BIN_RELPATH}"

@@ -251,10 +251,9 @@ void rollout_lanes_wide(const Scenario& scenario, const double* const* theta, in
 // = a lower bound > threshold); members that do not are bit-identical to the full rollout.
 // A lone tail member then runs on 2 lanes, not the scalar rollout, so whether a member stops
 // depends on its θ and threshold only, not on the batch. Families without lanes never stop.
-// Defined in closed_loop/batch_rollout.cpp.
 // With `pose0` (one per member), member i starts from (*pose0)[i] instead of the scenario's
 // pose0: bit-identical to simulate() on the scenario with that pose0 (validation's shifted
-// starts of one θ run as one batch).
+// starts of one θ run as one batch). Defined in closed_loop/batch_rollout.cpp.
 std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scenario& scenario,
                                             const std::vector<Eigen::VectorXd>& population,
                                             int threads, IndexScope scope = IndexScope::kStages,

@@ -47,7 +47,9 @@ TEST(ControlSampling, TauIsHeldOverEachControlPeriod) {
   int changes = 0;
   for (std::size_t n = 1; n < trace.size(); ++n) {
     const bool changed = trace[n].tau != trace[n - 1].tau;
-    if (n % 20 != 0) EXPECT_FALSE(changed) << "tau changed inside a control period at step " << n;
+    if (n % 20 != 0) {
+      EXPECT_FALSE(changed) << "tau changed inside a control period at step " << n;
+    }
     changes += changed;
   }
   EXPECT_GT(changes, 100);  // and it does change at the control instants
@@ -90,7 +92,9 @@ TEST(ControlSampling, BatchedRolloutIsBitIdenticalWithNoiseAndAControlPeriod) {
         EXPECT_EQ(one.control_effort_stages, batch[m].control_effort_stages) << f->name << " member " << m;
         for (int c = 0; c < 3; ++c) EXPECT_EQ(one.peak_abs_tau[c], batch[m].peak_abs_tau[c]) << f->name << " " << c;
         // With a control period τ is held over 10 steps: the stage path adds no variation.
-        if (sampled) EXPECT_EQ(one.chattering_stages, one.chattering_samples) << f->name << " member " << m;
+        if (sampled) {
+          EXPECT_EQ(one.chattering_stages, one.chattering_samples) << f->name << " member " << m;
+        }
       }
     }
   }

@@ -79,7 +79,8 @@ TEST(AuvModel, UnforcedVehicleLosesKineticEnergy) {
     const Vec3<double> rate = AuvModel::pose_rate(std::sin(s[2]), std::cos(s[2]), nu);
     const Vec3<double> no_force = Vec3<double>::Zero();
     const Vec3<double> acc = model.body_acceleration(nu, no_force);
-    d << rate, acc;
+    d.head<3>() = rate;
+    d.tail<3>() = acc;
     return d;
   };
   auto energy = [&](const Eigen::Matrix<double, 6, 1>& s) {
