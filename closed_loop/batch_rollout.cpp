@@ -173,13 +173,11 @@ std::vector<Indices<double>> simulate_batch(ControllerFamily family, const Scena
   // Each unit writes only its own members' results (support/parallel_for.hpp).
   parallel_for(units, threads, [&](int u) {
     if (!has_lanes_path(family)) {
-      if (pose0 == nullptr) {
+      if (pose0 == nullptr)
         out[u] = simulate(family, scenario, population[u], nullptr, 1, scope);
-      } else {
-        Scenario started = scenario;
-        started.pose0 = (*pose0)[static_cast<size_t>(u)];
-        out[u] = simulate(family, started, population[u], nullptr, 1, scope);
-      }
+      else
+        out[u] = simulate(family, started_from(scenario, (*pose0)[static_cast<size_t>(u)]), population[u], nullptr, 1,
+                          scope);
       return;
     }
     const BatchChunk& c = chunks[u];

@@ -27,13 +27,10 @@ void simulate_law_lanes(const Scenario& scenario, const double* const* theta, in
   if (width == 4) return rollout_lanes<4, Law>(scenario, theta, count, out, scope, inputs);
   if (width == 2) return rollout_lanes<2, Law>(scenario, theta, count, out, scope, inputs);
   if (width == 1) {
-    if (inputs.pose0 == nullptr) {
+    if (inputs.pose0 == nullptr)
       out[0] = rollout<double, Law>(scenario, theta[0], nullptr, 1, scope);
-    } else {
-      Scenario started = scenario;
-      started.pose0 = inputs.pose0[0];
-      out[0] = rollout<double, Law>(started, theta[0], nullptr, 1, scope);
-    }
+    else
+      out[0] = rollout<double, Law>(started_from(scenario, inputs.pose0[0]), theta[0], nullptr, 1, scope);
     return;
   }
   throw std::logic_error("simulate_batch: no chunk of width " + std::to_string(width));

@@ -85,4 +85,11 @@ struct Scenario {
   }
 };
 
+// `scenario` started from `pose0` instead of its own ζ(0) (a batch member's own start,
+// closed_loop/batch_rollout.hpp).
+inline Scenario started_from(Scenario scenario, const Vec3<double>& pose0) {
+  scenario.pose0 = pose0;
+  return scenario;
+}
+
 }  // namespace auvtune

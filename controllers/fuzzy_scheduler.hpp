@@ -72,9 +72,10 @@
 // a sum that is not −0, so the general path and schedule_lower_half give the same bits
 // (the step-by-step argument is at schedule_lower_half). On the paper scenario 99 % of an
 // FSMC's channel-steps are in the lower half (16 random θ, every lane at once), so
-// schedule_prepared (and schedule_channels, channel by channel) takes this path whenever both
-// inputs are there — for double and for lane packs (every lane). Not for ceres::Jet: at an input exactly 0 a Jet's w_H can have
-// value 0 and a non-zero derivative, which the general path keeps.
+// schedule_prepared (and schedule_channels, channel by channel) takes this path whenever
+// both inputs are there — for double and for lane packs (every lane). Not for ceres::Jet:
+// at an input exactly 0 a Jet's w_H can have value 0 and a non-zero derivative, which the
+// general path keeps.
 #pragma once
 
 #include <array>
