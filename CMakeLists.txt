@@ -35,6 +35,14 @@ add_compile_options(-falign-functions=64)
 if(AUVTUNE_ARCH)
   add_compile_options(-march=${AUVTUNE_ARCH} -mno-fma)
 endif()
+# Eigen vectorises fixed-size objects it cannot align (Eigen::DontAlign) with unaligned
+# loads unless this is 0. The rollout's state vector is such an object (closed_loop/rollout.hpp
+# says why), so its RK4 arithmetic stays scalar. The macro changes no type's layout and no
+# result: Eigen's element-wise operations give the same bits either way, and no reduction
+# runs on an unaligned fixed-size object. Every target and every consumer of the installed
+# package gets it (auvtune_controllers below), so all see the same Eigen.
+set(AUVTUNE_EIGEN_DEFINITIONS EIGEN_UNALIGNED_VECTORIZE=0)
+add_compile_definitions(${AUVTUNE_EIGEN_DEFINITIONS})
 
 if(AUVTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -84,6 +92,7 @@ add_library(auvtune::controllers ALIAS auvtune_controllers)
 set_target_properties(auvtune_controllers PROPERTIES EXPORT_NAME controllers)
 target_include_directories(auvtune_controllers INTERFACE ${AUVTUNE_INCLUDE_DIR})
 target_link_libraries(auvtune_controllers INTERFACE auvtune_paper Eigen3::Eigen)
+target_compile_definitions(auvtune_controllers INTERFACE ${AUVTUNE_EIGEN_DEFINITIONS})
 # closed_loop/: scenario (+ file), indices, rollout, batched rollout, family registry.
 auvtune_layer(closed_loop
   SOURCES closed_loop/scenario_file.cpp closed_loop/batch_rollout.cpp closed_loop/controller_family.cpp
