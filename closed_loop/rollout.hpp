@@ -105,9 +105,9 @@ class ClosedLoop {
   static constexpr int kDim = 6 + kOdeStates;
   // DontAlign, and with EIGEN_UNALIGNED_VECTORIZE=0 (CMakeLists.txt) Eigen then leaves the RK4
   // arithmetic on x scalar. Vectorised, the double rollout loaded as one vector what the
-  // derivative had just stored element by element, and ran 13 % slower for it (BM_RolloutDouble/smc,
-  // 2-core EPYC of CPU family 23, the same bits). Lane packs are not Eigen-vectorisable types, so
-  // this changes nothing for the batched rollout.
+  // derivative had just stored element by element, and a 40 s SMC rollout took 12-13 % longer
+  // for it (2-core EPYC of CPU family 23, the same instructions and bits). Lane packs are not
+  // Eigen-vectorisable types, so this changes nothing for the batched rollout.
   using State = Eigen::Matrix<S, kDim, 1, Eigen::DontAlign>;
   using Law = LawOutput<S, kStates>;
   // Sharing M⁻¹(−Cν − Dν) between law and plant (share_unforced_): -9 % instructions per
