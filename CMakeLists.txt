@@ -304,6 +304,11 @@ if(AUVTUNE_BUILD_TESTS)
   # The A/B benchmark comparison (scripts/bench_ab.sh) on synthetic samples.
   add_test(NAME bench_ab_compare COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bench_ab_compare_test.py
                                          ${PROJECT_SOURCE_DIR})
+  # scripts/bench_ab_inprocess.sh: bad usage exit 2; one version twice gives the same bits; a
+  # rollout that computes other bits is DIFFERENT, exit 1. Skipped outside a git checkout.
+  add_test(NAME bench_ab_inprocess COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench_ab_inprocess_test.sh
+                                           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(bench_ab_inprocess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   # scripts/reference_from_runs.py: the paper suite's committed f_ref rows re-derived, bad runs refused.
   add_test(NAME reference_from_runs COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/reference_from_runs_test.py
                                            $<TARGET_FILE:auvtune> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,74 @@
+// One side of the in-process A/B comparison (scripts/bench_ab_inprocess.sh): the scalar and
+// the 4-lane rollout of one version of the project's headers. The script compiles this file
+// twice, against the base's and the candidate's headers, each time with AB_NAMESPACE
+// replacing the namespace `auvtune` (the headers are all templates and inline functions, so
+// the two versions then share no symbol) and AB_SCALAR / AB_LANES naming the two entry
+// points; bench/ab_driver.cpp links both and times them in turn.
+#if !defined(AB_NAMESPACE) || !defined(AB_SCALAR) || !defined(AB_LANES)
+#error "compile with -DAB_NAMESPACE=... -DAB_SCALAR=... -DAB_LANES=... (scripts/bench_ab_inprocess.sh)"
+#endif
+#define auvtune AB_NAMESPACE
+#include <cstdlib>
+
+#include "closed_loop/batch_rollout.hpp"
+#include "closed_loop/registered_laws.hpp"
+#include "closed_loop/rollout.hpp"
+
+namespace auvtune {
+namespace {
+
+// controller: 0 = SMC, 1 = STA, 2 = FSMC (bench/ab_driver.cpp's order).
+template <template <typename> class C>
+double scalar_objective(const double* theta) {
+  static const Scenario scenario;  // nominal, 40 s
+  return rollout<double, C>(scenario, theta).objective;
+}
+template <template <typename> class C>
+void lanes_objectives(const double* theta, double* objectives) {
+  static const Scenario scenario;
+  const double* thetas[4] = {theta, theta, theta, theta};
+  Indices<double> out[4];
+  rollout_lanes<4, C>(scenario, thetas, 4, out);
+  for (int l = 0; l < 4; ++l) objectives[l] = out[l].objective;
+}
+
+}  // namespace
+}  // namespace auvtune
+
+// Only what the comparison runs is compiled (a side takes about two minutes with all three
+// controllers on both paths): AB_CONTROLLERS is a bit set (1 SMC, 2 STA, 4 FSMC), AB_WITH_LANES
+// 0 or 1. The driver never calls what is left out.
+#ifndef AB_CONTROLLERS
+#define AB_CONTROLLERS 7
+#endif
+#ifndef AB_WITH_LANES
+#define AB_WITH_LANES 1
+#endif
+
+double AB_SCALAR(int controller, const double* theta) {
+  using namespace auvtune;
+#if AB_CONTROLLERS & 1
+  if (controller == 0) return scalar_objective<Smc>(theta);
+#endif
+#if AB_CONTROLLERS & 2
+  if (controller == 1) return scalar_objective<SuperTwisting>(theta);
+#endif
+#if AB_CONTROLLERS & 4
+  if (controller == 2) return scalar_objective<Fsmc>(theta);
+#endif
+  std::abort();
+}
+
+void AB_LANES(int controller, const double* theta, double* objectives) {
+  using namespace auvtune;
+#if AB_WITH_LANES && (AB_CONTROLLERS & 1)
+  if (controller == 0) return lanes_objectives<Smc>(theta, objectives);
+#endif
+#if AB_WITH_LANES && (AB_CONTROLLERS & 2)
+  if (controller == 1) return lanes_objectives<SuperTwisting>(theta, objectives);
+#endif
+#if AB_WITH_LANES && (AB_CONTROLLERS & 4)
+  if (controller == 2) return lanes_objectives<Fsmc>(theta, objectives);
+#endif
+  std::abort();
+}
