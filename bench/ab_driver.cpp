@@ -1,11 +1,11 @@
 // The driver of the in-process A/B comparison (scripts/bench_ab_inprocess.sh). Two builds of
 // the rollout in one process — the base's headers and the candidate's, each compiled from
 // bench/ab_variant.cpp under its own namespace — and the straightforward scalar baseline
-// (bench/straightforward_rollout.hpp, the candidate's). It runs them in turn, round after
-// round, in an order that rotates each round, so a machine that changes speed within seconds
-// (a VM that moves between a fast and a slow state) slows every side alike; whole benchmark
-// processes run one after another (scripts/bench_ab.sh) see such changes as differences
-// between the versions.
+// (bench/straightforward_rollout.hpp, the candidate's, compiled in bench/ab_baseline.cpp). It
+// runs them in turn, round after round, in an order that rotates each round, so a machine that
+// changes speed within seconds (a VM that moves between a fast and a slow state) slows every
+// side alike; whole benchmark processes run one after another (scripts/bench_ab.sh) see such
+// changes as differences between the versions.
 //
 //   ab_driver --controllers smc,sta,fsmc --path scalar|lanes [--rounds N] [--allow-different]
 //
@@ -28,8 +28,7 @@
 
 #include <unistd.h>
 
-#include "bench/straightforward_rollout.hpp"
-
+double ab_baseline(int controller, const double* theta);
 double ab_base_scalar(int controller, const double* theta);
 void ab_base_lanes(int controller, const double* theta, double* objectives);
 double ab_new_scalar(int controller, const double* theta);
@@ -118,12 +117,9 @@ int main(int argc, char** argv) {
     from = comma + 1;
   }
 
-  const straightforward::Smc smc_law(kThetaSmc);
-  const straightforward::Sta sta_law(kThetaSta);
   const auto run = [&](Comparison& c, int side) {
     if (side == 2) {
-      c.objective[2][0] = c.controller == 0 ? straightforward::rollout(smc_law).objective
-                                            : straightforward::rollout(sta_law).objective;
+      c.objective[2][0] = ab_baseline(c.controller, c.theta);
     } else if (lanes) {
       (side == 0 ? ab_base_lanes : ab_new_lanes)(c.controller, c.theta, c.objective[side]);
     } else {

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # In-process A/B timing of the rollout: two versions of the project's headers compiled into
-# ONE binary (bench/ab_variant.cpp under two namespaces, bench/ab_driver.cpp), timed in turn
-# round after round together with the straightforward scalar baseline. On a VM that switches
-# between a fast and a slow state within seconds, whole processes run one after another
-# (scripts/bench_ab.sh) can land in different states; sides that alternate every few
-# milliseconds cannot. No CMake build: only the rollout is compiled (20 s to 2 min a side).
+# ONE binary (bench/ab_variant.cpp under two namespaces, bench/ab_baseline.cpp,
+# bench/ab_driver.cpp), timed in turn round after round together with the straightforward
+# scalar baseline. On a VM that switches between a fast and a slow state within seconds, whole
+# processes run one after another (scripts/bench_ab.sh) can land in different states; sides
+# that alternate every few milliseconds cannot. No CMake build: only the rollout is compiled (20 s to 2 min a side).
 #
 #   scripts/bench_ab_inprocess.sh [--base REV] [--new REV] [--patch-new FILE]
 #                                 [--controllers LIST] [--paths LIST] [--rounds N]
@@ -125,10 +125,12 @@ wait "$pid_new" || { echo "bench_ab_inprocess: the candidate does not compile wi
 [ "$ok" = 1 ] || exit 1
 mapfile -t new_defs < <(eigen_definitions "$work/new")
 g++ "${flags[@]}" "${new_defs[@]}" -I "$work/new" -c "$root/bench/ab_driver.cpp" -o "$work/driver.o"
-g++ "$work/driver.o" "$work/base.o" "$work/new.o" -o "$work/ab_driver"
+g++ "${flags[@]}" "${new_defs[@]}" -I "$work/new" -c "$root/bench/ab_baseline.cpp" -o "$work/baseline.o"
+g++ "$work/driver.o" "$work/baseline.o" "$work/base.o" "$work/new.o" -o "$work/ab_driver"
 
 status=0
 report="$sides; CPU $cpu; load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "$report"
 for ((k = 1; k <= repeat; k++)); do
   for p in "${path_list[@]}"; do
     set +e
@@ -137,9 +139,9 @@ for ((k = 1; k <= repeat; k++)); do
     set -e
     [ "$rc" = 0 ] || status=1
     [ "$repeat" = 1 ] || part="repeat $k of $repeat, $(date -u +%H:%M:%S) UTC: $part"
+    echo "$part"  # as each comparison ends: a long --repeat shows its progress
     report="$report"$'\n'"$part"
   done
 done
-echo "$report"
 [ -z "$out" ] || printf '%s\n' "$report" > "$out"
 exit "$status"
