@@ -35,6 +35,7 @@
 # read the paired ratio's quartiles.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+caller="$PWD"  # relative --patch-new and --out paths are the caller's
 cd "$root"
 base=HEAD new="" patch="" controllers=smc,fsmc paths=scalar,lanes rounds=30 repeat=1 allow="" out=""
 cpu=$(( $(nproc) - 1 ))
@@ -46,14 +47,14 @@ while [ $# -gt 0 ]; do
       [ $# -ge 2 ] || fail_usage "$1 needs a value" ;;&
     --base) base="$2"; shift 2 ;;
     --new) new="$2"; shift 2 ;;
-    --patch-new) patch="$2"; shift 2 ;;
+    --patch-new) patch="$2"; [[ "$patch" = /* ]] || patch="$caller/$patch"; shift 2 ;;
     --controllers) controllers="$2"; shift 2 ;;
     --paths) paths="$2"; shift 2 ;;
     --rounds) rounds="$2"; shift 2 ;;
     --repeat) repeat="$2"; shift 2 ;;
     --cpu) cpu="$2"; shift 2 ;;
     --allow-different) allow=--allow-different; shift ;;
-    --out) out="$2"; shift 2 ;;
+    --out) out="$2"; [[ "$out" = /* ]] || out="$caller/$out"; shift 2 ;;
     -h|--help) usage ;;
     *) fail_usage "unknown argument '$1'" ;;
   esac
@@ -75,7 +76,9 @@ for p in "${path_list[@]}"; do
   case "$p" in scalar|lanes) ;; *) fail_usage "--paths: '$p' is not one of scalar, lanes" ;; esac
 done
 [ -z "$patch" ] || [ -f "$patch" ] || fail_usage "--patch-new: no file '$patch'"
-[ -z "$patch" ] || patch="$(cd "$(dirname "$patch")" && pwd)/$(basename "$patch")"
+if [ -n "$out" ] && { [ ! -d "$(dirname "$out")" ] || [ ! -w "$(dirname "$out")" ]; }; then
+  fail_usage "--out: the folder of '$out' does not exist or is not writable"
+fi
 base_sha="$(git rev-parse --verify -q "$base^{commit}")" || fail_usage "--base: unknown revision '$base'"
 if [ -n "$new" ]; then
   new_sha="$(git rev-parse --verify -q "$new^{commit}")" || fail_usage "--new: unknown revision '$new'"
@@ -143,5 +146,7 @@ for ((k = 1; k <= repeat; k++)); do
     report="$report"$'\n'"$part"
   done
 done
-[ -z "$out" ] || printf '%s\n' "$report" > "$out"
+if [ -n "$out" ]; then  # whole or not at all
+  printf '%s\n' "$report" > "$out.tmp.$$" && mv -f "$out.tmp.$$" "$out"
+fi
 exit "$status"

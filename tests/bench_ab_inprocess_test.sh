@@ -29,6 +29,7 @@ check "unknown controller" 2 "'pid' is not one of smc, sta, fsmc" -- --controlle
 check "unknown path" 2 "'wide' is not one of scalar, lanes" -- --paths wide
 check "unknown revision" 2 "unknown revision 'no-such-revision'" -- --base no-such-revision
 check "repeat 0" 2 "--repeat must be an integer in 1\.\.1000, got '0'" -- --repeat 0
+check "out folder missing" 2 "--out: the folder of '/nonexistent/report.txt' does not exist" -- --out /nonexistent/report.txt
 check "missing patch" 2 "no file '/nonexistent.patch'" -- --patch-new /nonexistent.patch
 
 check "same version" 0 "in-process A/B, lanes path" -- --base HEAD --new HEAD --controllers smc \
