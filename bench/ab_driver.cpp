@@ -7,16 +7,17 @@
 // side alike; whole benchmark processes run one after another (scripts/bench_ab.sh) see such
 // changes as differences between the versions.
 //
-//   ab_driver --controllers smc,sta,fsmc --path scalar|lanes [--rounds N] [--allow-different]
+//   ab_driver --controllers smc,sta,fsmc --path scalar|lanes|wide [--rounds N] [--allow-different]
 //
 // Every round runs every controller's sides once (base, new, and on the scalar path the
 // baseline of SMC and STA; it has no FSMC). Reports per controller and side the minimum and
 // the median time of one call (one 40 s rollout; on the lanes path one 4-lane chunk, 4
-// rollouts), the ratio of the minima, the median and quartiles of the per-round ratios
-// new/base (paired: the two ran milliseconds apart), each side against the baseline, and with
-// SMC in the list each side's minimum per controller relative to its SMC's (FSMC/SMC, measured
-// side by side). Checks that both sides compute the same objective bits: exit 1 if not
-// (unless --allow-different, for a change meant to move results), 2 on bad usage, 0 otherwise.
+// rollouts; on the wide path one 16-lane AVX-512 chunk where the CPU has it, exit 3 where
+// not), the ratio of the minima, the median and quartiles of the per-round ratios new/base
+// (paired: the two ran milliseconds apart), each side against the baseline, and with SMC in
+// the list each side's minimum per controller relative to its SMC's (FSMC/SMC, measured side
+// by side). Checks that both sides compute the same objective bits: exit 1 if not (unless
+// --allow-different, for a change meant to move results), 2 on bad usage, 0 otherwise.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -33,6 +34,8 @@ double ab_base_scalar(int controller, const double* theta);
 void ab_base_lanes(int controller, const double* theta, double* objectives);
 double ab_new_scalar(int controller, const double* theta);
 void ab_new_lanes(int controller, const double* theta, double* objectives);
+void ab_base_wide(int controller, const double* theta, double* objectives);
+void ab_new_wide(int controller, const double* theta, double* objectives);
 
 namespace {
 
@@ -44,7 +47,7 @@ const double kThetaFsmc[18] = {1, 3, 6, 1, 3, 6, 1, 2, 4, 5, 20, 60, 10, 40, 140
 
 [[noreturn]] void usage(const std::string& message) {
   std::fprintf(stderr,
-               "ab_driver: %s\nusage: ab_driver --controller smc|sta|fsmc --path scalar|lanes [--rounds N] "
+               "ab_driver: %s\nusage: ab_driver --controllers smc,sta,fsmc --path scalar|lanes|wide [--rounds N] "
                "[--allow-different]\n",
                message.c_str());
   std::exit(2);
@@ -67,7 +70,7 @@ std::uint64_t bits(double x) {
 }  // namespace
 
 // One controller's comparison: its θ, and per side (base, new, baseline) the times and the
-// objective bits (4 lanes on the lanes path).
+// objective bits (one per lane of a chunk).
 struct Comparison {
   std::string name;
   int controller = 0;  // bench/ab_variant.cpp's order: 0 SMC, 1 STA, 2 FSMC
@@ -75,7 +78,7 @@ struct Comparison {
   bool with_baseline = false;
   std::vector<double> ms[3];
   std::vector<double> paired;  // new / base of the same round
-  double objective[3][4] = {};
+  double objective[3][16] = {};
   double min_of(int side) const { return *std::min_element(ms[side].begin(), ms[side].end()); }
 };
 
@@ -100,8 +103,18 @@ int main(int argc, char** argv) {
     } else if (arg == "--allow-different") allow_different = true;
     else usage("unknown argument '" + arg + "'");
   }
-  if (path != "scalar" && path != "lanes") usage("--path '" + path + "': not one of scalar, lanes");
-  const bool lanes = path == "lanes";
+  if (path != "scalar" && path != "lanes" && path != "wide")
+    usage("--path '" + path + "': not one of scalar, lanes, wide");
+  const bool lanes = path != "scalar";
+  const int lane_count = path == "scalar" ? 1 : path == "lanes" ? 4 : 16;
+  // The test of closed_loop/batch_rollout.cpp's cpu_has_wide_lanes (libgcc also checks that the
+  // OS saves the 512-bit state).
+  if (path == "wide" && !(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+                          __builtin_cpu_supports("avx512cd"))) {
+    std::printf("in-process A/B, wide path: skipped, this CPU has no AVX-512\n");
+    return 3;
+  }
   std::vector<Comparison> comparisons;
   std::size_t from = 0;
   while (from <= controllers.size()) {
@@ -120,8 +133,10 @@ int main(int argc, char** argv) {
   const auto run = [&](Comparison& c, int side) {
     if (side == 2) {
       c.objective[2][0] = ab_baseline(c.controller, c.theta);
-    } else if (lanes) {
+    } else if (lane_count == 4) {
       (side == 0 ? ab_base_lanes : ab_new_lanes)(c.controller, c.theta, c.objective[side]);
+    } else if (lane_count == 16) {
+      (side == 0 ? ab_base_wide : ab_new_wide)(c.controller, c.theta, c.objective[side]);
     } else {
       c.objective[side][0] = (side == 0 ? ab_base_scalar : ab_new_scalar)(c.controller, c.theta);
     }
@@ -148,7 +163,10 @@ int main(int argc, char** argv) {
   const char* names[3] = {"base", "new", "baseline"};
   bool all_same = true;
   std::printf("in-process A/B, %s path (%s), %d rounds\n", path.c_str(),
-              lanes ? "one 4-lane chunk of 40 s rollouts per call" : "one 40 s rollout per call", rounds);
+              lane_count == 16 ? "one 16-lane chunk of 40 s rollouts per call"
+              : lanes          ? "one 4-lane chunk of 40 s rollouts per call"
+                               : "one 40 s rollout per call",
+              rounds);
   for (const Comparison& c : comparisons) {
     const int sides = c.with_baseline ? 3 : 2;
     std::printf(" %s\n  %-9s %10s %10s %10s%s\n", c.name.c_str(), "side", "min ms", "median ms", "min/base",
@@ -162,7 +180,7 @@ int main(int argc, char** argv) {
     std::printf("  new/base, paired by round: median %.3f, quartiles %.3f-%.3f\n", quantile(c.paired, 0.5),
                 quantile(c.paired, 0.25), quantile(c.paired, 0.75));
     bool same = true;
-    for (int l = 0; l < (lanes ? 4 : 1); ++l) same = same && bits(c.objective[0][l]) == bits(c.objective[1][l]);
+    for (int l = 0; l < lane_count; ++l) same = same && bits(c.objective[0][l]) == bits(c.objective[1][l]);
     all_same = all_same && same;
     std::printf("  objective: base %.17g, new %.17g: %s\n", c.objective[0][0], c.objective[1][0],
                 same ? "the same bits" : "DIFFERENT");

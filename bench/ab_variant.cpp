@@ -1,11 +1,11 @@
-// One side of the in-process A/B comparison (scripts/bench_ab_inprocess.sh): the scalar and
-// the 4-lane rollout of one version of the project's headers. The script compiles this file
-// twice, against the base's and the candidate's headers, each time with AB_NAMESPACE
-// replacing the namespace `auvtune` (the headers are all templates and inline functions, so
-// the two versions then share no symbol) and AB_SCALAR / AB_LANES naming the two entry
-// points; bench/ab_driver.cpp links both and times them in turn.
-#if !defined(AB_NAMESPACE) || !defined(AB_SCALAR) || !defined(AB_LANES)
-#error "compile with -DAB_NAMESPACE=... -DAB_SCALAR=... -DAB_LANES=... (scripts/bench_ab_inprocess.sh)"
+// One side of the in-process A/B comparison (scripts/bench_ab_inprocess.sh): the scalar, the
+// 4-lane and the 16-lane (AVX-512) rollout of one version of the project's headers. The
+// script compiles this file twice, against the base's and the candidate's headers, each time
+// with AB_NAMESPACE replacing the namespace `auvtune` (the headers are all templates and
+// inline functions, so the two versions then share no symbol) and AB_SCALAR / AB_LANES /
+// AB_WIDE naming the entry points; bench/ab_driver.cpp links both and times them in turn.
+#if !defined(AB_NAMESPACE) || !defined(AB_SCALAR) || !defined(AB_LANES) || !defined(AB_WIDE)
+#error "compile with -DAB_NAMESPACE=... -DAB_SCALAR=... -DAB_LANES=... -DAB_WIDE=... (scripts/bench_ab_inprocess.sh)"
 #endif
 #define auvtune AB_NAMESPACE
 #include <cstdlib>
@@ -31,18 +31,36 @@ void lanes_objectives(const double* theta, double* objectives) {
   rollout_lanes<4, C>(scenario, thetas, 4, out);
   for (int l = 0; l < 4; ++l) objectives[l] = out[l].objective;
 }
+#if AUVTUNE_WIDE_LANES
+// One 16-lane chunk as simulate_batch runs it on a CPU with AVX-512 (the caller checks).
+template <template <typename> class C>
+void wide_objectives(const double* theta, double* objectives) {
+  static const Scenario scenario;
+  const double* thetas[kWideBatchLanes];
+  for (int l = 0; l < kWideBatchLanes; ++l) thetas[l] = theta;
+  Indices<double> out[kWideBatchLanes];
+  rollout_lanes_wide<C>(scenario, thetas, kWideBatchLanes, out);
+  for (int l = 0; l < kWideBatchLanes; ++l) objectives[l] = out[l].objective;
+}
+#endif
 
 }  // namespace
 }  // namespace auvtune
 
 // Only what the comparison runs is compiled (a side takes about two minutes with all three
 // controllers on both paths): AB_CONTROLLERS is a bit set (1 SMC, 2 STA, 4 FSMC), AB_WITH_LANES
-// 0 or 1. The driver never calls what is left out.
+// and AB_WITH_WIDE 0 or 1. The driver never calls what is left out.
 #ifndef AB_CONTROLLERS
 #define AB_CONTROLLERS 7
 #endif
 #ifndef AB_WITH_LANES
 #define AB_WITH_LANES 1
+#endif
+#ifndef AB_WITH_WIDE
+#define AB_WITH_WIDE 0
+#endif
+#if AB_WITH_WIDE && !AUVTUNE_WIDE_LANES
+#error "this compiler or target has no 16-lane path (closed_loop/batch_rollout.hpp)"
 #endif
 
 double AB_SCALAR(int controller, const double* theta) {
@@ -69,6 +87,20 @@ void AB_LANES(int controller, const double* theta, double* objectives) {
 #endif
 #if AB_WITH_LANES && (AB_CONTROLLERS & 4)
   if (controller == 2) return lanes_objectives<Fsmc>(theta, objectives);
+#endif
+  std::abort();
+}
+
+void AB_WIDE(int controller, const double* theta, double* objectives) {
+  using namespace auvtune;
+#if AB_WITH_WIDE && (AB_CONTROLLERS & 1)
+  if (controller == 0) return wide_objectives<Smc>(theta, objectives);
+#endif
+#if AB_WITH_WIDE && (AB_CONTROLLERS & 2)
+  if (controller == 1) return wide_objectives<SuperTwisting>(theta, objectives);
+#endif
+#if AB_WITH_WIDE && (AB_CONTROLLERS & 4)
+  if (controller == 2) return wide_objectives<Fsmc>(theta, objectives);
 #endif
   std::abort();
 }

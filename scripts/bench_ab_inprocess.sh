@@ -15,7 +15,8 @@
 #   --patch-new FILE   apply this patch to the candidate first (tests/perf/extra_derivative.patch
 #                      adds a deliberate extra derivative evaluation per RK4 step)
 #   --controllers LIST comma-separated, of smc, sta, fsmc (default smc,fsmc)
-#   --paths LIST       scalar (one 40 s rollout) and/or lanes (one 4-lane chunk), default both
+#   --paths LIST       scalar (one 40 s rollout), lanes (one 4-lane chunk), wide (one 16-lane
+#                      AVX-512 chunk: skipped on a CPU without AVX-512); default scalar,lanes
 #   --rounds N         rounds per comparison, 5..100000 (default 30); every round runs
 #                      each controller's base, new and baseline once, in rotating order
 #   --repeat K         run the comparisons K times (1..1000, default 1) from one compilation:
@@ -28,9 +29,10 @@
 # type; -march=x86-64-v3 -mno-fma -ffp-contract=off -fno-math-errno -falign-functions=64 as
 # CMakeLists.txt sets them) plus the Eigen definitions each side's own CMakeLists.txt sets
 # (AUVTUNE_EIGEN_DEFINITIONS). The base must be a version whose headers have
-# rollout<double, C>, rollout_lanes<4, C> and closed_loop/registered_laws.hpp (2026-12 on).
+# rollout<double, C>, rollout_lanes<4, C> (rollout_lanes_wide<C> for wide) and
+# closed_loop/registered_laws.hpp (2026-12 on).
 #
-# Exit 0: every comparison ran and computed the same objective bits on both sides;
+# Exit 0: every comparison ran (or, for wide, was skipped) and computed the same objective bits;
 # 1: some did not (or did not compile); 2: bad usage. Timings are reported, not judged:
 # read the paired ratio's quartiles.
 set -euo pipefail
@@ -39,7 +41,7 @@ caller="$PWD"  # relative --patch-new and --out paths are the caller's
 cd "$root"
 base=HEAD new="" patch="" controllers=smc,fsmc paths=scalar,lanes rounds=30 repeat=1 allow="" out=""
 cpu=$(( $(nproc) - 1 ))
-usage() { sed -n '2,35p' "$0" >&2; exit 2; }
+usage() { sed -n '2,37p' "$0" >&2; exit 2; }
 fail_usage() { echo "bench_ab_inprocess: $1" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -73,7 +75,7 @@ for c in "${controller_list[@]}"; do
   case "$c" in smc|sta|fsmc) ;; *) fail_usage "--controllers: '$c' is not one of smc, sta, fsmc" ;; esac
 done
 for p in "${path_list[@]}"; do
-  case "$p" in scalar|lanes) ;; *) fail_usage "--paths: '$p' is not one of scalar, lanes" ;; esac
+  case "$p" in scalar|lanes|wide) ;; *) fail_usage "--paths: '$p' is not one of scalar, lanes, wide" ;; esac
 done
 [ -z "$patch" ] || [ -f "$patch" ] || fail_usage "--patch-new: no file '$patch'"
 if [ -n "$out" ] && { [ ! -d "$(dirname "$out")" ] || [ ! -w "$(dirname "$out")" ]; }; then
@@ -106,16 +108,20 @@ eigen_definitions() {
   sed -n 's/^set(AUVTUNE_EIGEN_DEFINITIONS \(.*\))$/\1/p' "$1/CMakeLists.txt" | tr ' ' '\n' | sed '/^$/d;s/^/-D/'
 }
 # Only the controllers and paths asked for are compiled (bench/ab_variant.cpp).
-mask=0 with_lanes=0
+mask=0 with_lanes=0 with_wide=0
 for c in "${controller_list[@]}"; do
   case "$c" in smc) mask=$((mask | 1)) ;; sta) mask=$((mask | 2)) ;; fsmc) mask=$((mask | 4)) ;; esac
 done
-for p in "${path_list[@]}"; do [ "$p" = lanes ] && with_lanes=1; done
+for p in "${path_list[@]}"; do
+  [ "$p" = lanes ] && with_lanes=1
+  [ "$p" = wide ] && with_wide=1
+done
 compile_side() {  # compile_side LABEL
   local tree="$work/$1"
   mapfile -t defs < <(eigen_definitions "$tree")
   g++ "${flags[@]}" "${defs[@]}" -I "$tree" -DAB_NAMESPACE="auvtune_ab_$1" -DAB_SCALAR="ab_$1_scalar" \
-      -DAB_LANES="ab_$1_lanes" -DAB_CONTROLLERS="$mask" -DAB_WITH_LANES="$with_lanes" \
+      -DAB_LANES="ab_$1_lanes" -DAB_WIDE="ab_$1_wide" -DAB_CONTROLLERS="$mask" -DAB_WITH_LANES="$with_lanes" \
+      -DAB_WITH_WIDE="$with_wide" \
       -c "$root/bench/ab_variant.cpp" -o "$work/$1.o"
 }
 sides="base $(git rev-parse --short "$base_sha") vs new $new_label${patch:+ + $(basename "$patch")}"
@@ -140,7 +146,7 @@ for ((k = 1; k <= repeat; k++)); do
     part="$(taskset -c "$cpu" "$work/ab_driver" --controllers "$controllers" --path "$p" --rounds "$rounds" $allow)"
     rc=$?
     set -e
-    [ "$rc" = 0 ] || status=1
+    [ "$rc" = 0 ] || [ "$rc" = 3 ] || status=1  # 3: the wide path skipped, no AVX-512
     [ "$repeat" = 1 ] || part="repeat $k of $repeat, $(date -u +%H:%M:%S) UTC: $part"
     echo "$part"  # as each comparison ends: a long --repeat shows its progress
     report="$report"$'\n'"$part"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # scripts/bench_ab_inprocess.sh end to end: bad usage is exit 2 naming the value; two copies
 # of one version report the same objective bits (exit 0) with a timing table and the
-# baseline; a candidate whose rollout computes other bits (tests/perf/changed_objective.patch)
-# is reported DIFFERENT, exit 1. Skipped (77) outside a git checkout.
+# baseline, on the 16-lane path too where the CPU has AVX-512 (skipped elsewhere); a
+# candidate whose rollout computes other bits (tests/perf/changed_objective.patch) is
+# reported DIFFERENT, exit 1. Skipped (77) outside a git checkout.
 # Usage: tests/bench_ab_inprocess_test.sh SOURCE_DIR
 set -uo pipefail
 root="${1:?usage: $0 SOURCE_DIR}"
@@ -26,18 +27,22 @@ check() {  # check NAME EXPECTED_STATUS PATTERN -- ARGS...
 }
 check "rounds 0" 2 "--rounds must be an integer in 5\.\.100000, got '0'" -- --rounds 0
 check "unknown controller" 2 "'pid' is not one of smc, sta, fsmc" -- --controllers smc,pid
-check "unknown path" 2 "'wide' is not one of scalar, lanes" -- --paths wide
+check "unknown path" 2 "'wider' is not one of scalar, lanes, wide" -- --paths wider
 check "unknown revision" 2 "unknown revision 'no-such-revision'" -- --base no-such-revision
 check "repeat 0" 2 "--repeat must be an integer in 1\.\.1000, got '0'" -- --repeat 0
-check "out folder missing" 2 "--out: the folder of '/nonexistent/report.txt' does not exist" -- --out /nonexistent/report.txt
+check "out folder missing" 2 "--out: the folder of '/nonexistent/report.txt' does not exist" -- \
+  --out /nonexistent/report.txt
 check "missing patch" 2 "no file '/nonexistent.patch'" -- --patch-new /nonexistent.patch
 
 check "same version" 0 "in-process A/B, lanes path" -- --base HEAD --new HEAD --controllers smc \
-  --paths scalar,lanes --rounds 5
+  --paths scalar,lanes,wide --rounds 5
+# The wide path runs where the CPU has AVX-512 and says it is skipped elsewhere.
+want_same=2
+printf '%s\n' "$last_output" | grep -q "wide path: skipped, this CPU has no AVX-512" || want_same=3
 same_lines=$(printf '%s\n' "$last_output" | grep -c ": the same bits$")
 baseline_rows=$(printf '%s\n' "$last_output" | grep -Ec "^  baseline +[0-9.]+ +[0-9.]+ +[0-9.]+ +1\.000$")
-if [ "$same_lines" != 2 ] || [ "$baseline_rows" != 1 ]; then
-  echo "FAIL same version: $same_lines 'the same bits' lines (want 2), $baseline_rows baseline rows (want 1)"
+if [ "$same_lines" != "$want_same" ] || [ "$baseline_rows" != 1 ]; then
+  echo "FAIL same version: $same_lines 'the same bits' lines (want $want_same), $baseline_rows baseline rows (want 1)"
   printf '%s\n' "$last_output"; failures=$((failures + 1))
 fi
 
