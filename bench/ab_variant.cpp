@@ -63,44 +63,49 @@ void wide_objectives(const double* theta, double* objectives) {
 #error "this compiler or target has no 16-lane path (closed_loop/batch_rollout.hpp)"
 #endif
 
-double AB_SCALAR(int controller, const double* theta) {
-  using namespace auvtune;
+namespace auvtune {
+namespace {
+// run.template operator()<C>() for the controller of the driver's number, among those compiled.
+template <typename Run>
+void for_controller(int controller, Run&& run) {
 #if AB_CONTROLLERS & 1
-  if (controller == 0) return scalar_objective<Smc>(theta);
+  if (controller == 0) return run.template operator()<Smc>();
 #endif
 #if AB_CONTROLLERS & 2
-  if (controller == 1) return scalar_objective<SuperTwisting>(theta);
+  if (controller == 1) return run.template operator()<SuperTwisting>();
 #endif
 #if AB_CONTROLLERS & 4
-  if (controller == 2) return scalar_objective<Fsmc>(theta);
+  if (controller == 2) return run.template operator()<Fsmc>();
 #endif
   std::abort();
+}
+}  // namespace
+}  // namespace auvtune
+
+double AB_SCALAR(int controller, const double* theta) {
+  double objective = 0.0;
+  auvtune::for_controller(controller, [&]<template <typename> class C>() {
+    objective = auvtune::scalar_objective<C>(theta);
+  });
+  return objective;
 }
 
 void AB_LANES(int controller, const double* theta, double* objectives) {
-  using namespace auvtune;
-#if AB_WITH_LANES && (AB_CONTROLLERS & 1)
-  if (controller == 0) return lanes_objectives<Smc>(theta, objectives);
-#endif
-#if AB_WITH_LANES && (AB_CONTROLLERS & 2)
-  if (controller == 1) return lanes_objectives<SuperTwisting>(theta, objectives);
-#endif
-#if AB_WITH_LANES && (AB_CONTROLLERS & 4)
-  if (controller == 2) return lanes_objectives<Fsmc>(theta, objectives);
-#endif
+#if AB_WITH_LANES
+  auvtune::for_controller(controller, [&]<template <typename> class C>() {
+    auvtune::lanes_objectives<C>(theta, objectives);
+  });
+#else
   std::abort();
+#endif
 }
 
 void AB_WIDE(int controller, const double* theta, double* objectives) {
-  using namespace auvtune;
-#if AB_WITH_WIDE && (AB_CONTROLLERS & 1)
-  if (controller == 0) return wide_objectives<Smc>(theta, objectives);
-#endif
-#if AB_WITH_WIDE && (AB_CONTROLLERS & 2)
-  if (controller == 1) return wide_objectives<SuperTwisting>(theta, objectives);
-#endif
-#if AB_WITH_WIDE && (AB_CONTROLLERS & 4)
-  if (controller == 2) return wide_objectives<Fsmc>(theta, objectives);
-#endif
+#if AB_WITH_WIDE
+  auvtune::for_controller(controller, [&]<template <typename> class C>() {
+    auvtune::wide_objectives<C>(theta, objectives);
+  });
+#else
   std::abort();
+#endif
 }
