@@ -31,11 +31,9 @@
 
 double ab_baseline(int controller, const double* theta);
 double ab_base_scalar(int controller, const double* theta);
-void ab_base_lanes(int controller, const double* theta, double* objectives);
+void ab_base_chunk(int controller, int lanes, const double* theta, double* objectives);
 double ab_new_scalar(int controller, const double* theta);
-void ab_new_lanes(int controller, const double* theta, double* objectives);
-void ab_base_wide(int controller, const double* theta, double* objectives);
-void ab_new_wide(int controller, const double* theta, double* objectives);
+void ab_new_chunk(int controller, int lanes, const double* theta, double* objectives);
 
 namespace {
 
@@ -133,10 +131,8 @@ int main(int argc, char** argv) {
   const auto run = [&](Comparison& c, int side) {
     if (side == 2) {
       c.objective[2][0] = ab_baseline(c.controller, c.theta);
-    } else if (lane_count == 4) {
-      (side == 0 ? ab_base_lanes : ab_new_lanes)(c.controller, c.theta, c.objective[side]);
-    } else if (lane_count == 16) {
-      (side == 0 ? ab_base_wide : ab_new_wide)(c.controller, c.theta, c.objective[side]);
+    } else if (lanes) {
+      (side == 0 ? ab_base_chunk : ab_new_chunk)(c.controller, lane_count, c.theta, c.objective[side]);
     } else {
       c.objective[side][0] = (side == 0 ? ab_base_scalar : ab_new_scalar)(c.controller, c.theta);
     }

@@ -2,10 +2,10 @@
 // 4-lane and the 16-lane (AVX-512) rollout of one version of the project's headers. The
 // script compiles this file twice, against the base's and the candidate's headers, each time
 // with AB_NAMESPACE replacing the namespace `auvtune` (the headers are all templates and
-// inline functions, so the two versions then share no symbol) and AB_SCALAR / AB_LANES /
-// AB_WIDE naming the entry points; bench/ab_driver.cpp links both and times them in turn.
-#if !defined(AB_NAMESPACE) || !defined(AB_SCALAR) || !defined(AB_LANES) || !defined(AB_WIDE)
-#error "compile with -DAB_NAMESPACE=... -DAB_SCALAR=... -DAB_LANES=... -DAB_WIDE=... (scripts/bench_ab_inprocess.sh)"
+// inline functions, so the two versions then share no symbol) and AB_SCALAR / AB_CHUNK naming
+// the entry points; bench/ab_driver.cpp links both and times them in turn.
+#if !defined(AB_NAMESPACE) || !defined(AB_SCALAR) || !defined(AB_CHUNK)
+#error "compile with -DAB_NAMESPACE=... -DAB_SCALAR=... -DAB_CHUNK=... (scripts/bench_ab_inprocess.sh)"
 #endif
 #define auvtune AB_NAMESPACE
 #include <cstdlib>
@@ -23,26 +23,23 @@ double scalar_objective(const double* theta) {
   static const Scenario scenario;  // nominal, 40 s
   return rollout<double, C>(scenario, theta).objective;
 }
-template <template <typename> class C>
-void lanes_objectives(const double* theta, double* objectives) {
+// One chunk of kN lanes as simulate_batch runs it: kN = kWideBatchLanes is the AVX-512 kernel
+// (the caller checks the CPU), 4 rollout_lanes<4>, as bench/rollout_benchmark.cpp's run_chunk.
+template <int kN, template <typename> class C>
+void chunk_objectives(const double* theta, double* objectives) {
   static const Scenario scenario;
-  const double* thetas[4] = {theta, theta, theta, theta};
-  Indices<double> out[4];
-  rollout_lanes<4, C>(scenario, thetas, 4, out);
-  for (int l = 0; l < 4; ++l) objectives[l] = out[l].objective;
-}
+  const double* thetas[kN];
+  for (int l = 0; l < kN; ++l) thetas[l] = theta;
+  Indices<double> out[kN];
+  if constexpr (kN == kWideBatchLanes) {
 #if AUVTUNE_WIDE_LANES
-// One 16-lane chunk as simulate_batch runs it on a CPU with AVX-512 (the caller checks).
-template <template <typename> class C>
-void wide_objectives(const double* theta, double* objectives) {
-  static const Scenario scenario;
-  const double* thetas[kWideBatchLanes];
-  for (int l = 0; l < kWideBatchLanes; ++l) thetas[l] = theta;
-  Indices<double> out[kWideBatchLanes];
-  rollout_lanes_wide<C>(scenario, thetas, kWideBatchLanes, out);
-  for (int l = 0; l < kWideBatchLanes; ++l) objectives[l] = out[l].objective;
-}
+    rollout_lanes_wide<C>(scenario, thetas, kN, out);
 #endif
+  } else {
+    rollout_lanes<kN, C>(scenario, thetas, kN, out);
+  }
+  for (int l = 0; l < kN; ++l) objectives[l] = out[l].objective;
+}
 
 }  // namespace
 }  // namespace auvtune
@@ -90,22 +87,16 @@ double AB_SCALAR(int controller, const double* theta) {
   return objective;
 }
 
-void AB_LANES(int controller, const double* theta, double* objectives) {
+// One chunk of `lanes` (4, or kWideBatchLanes) rollouts of the same θ.
+void AB_CHUNK(int controller, int lanes, const double* theta, double* objectives) {
+  auvtune::for_controller(controller, [&]<template <typename> class C>() {
 #if AB_WITH_LANES
-  auvtune::for_controller(controller, [&]<template <typename> class C>() {
-    auvtune::lanes_objectives<C>(theta, objectives);
-  });
-#else
-  std::abort();
+    if (lanes == 4) return auvtune::chunk_objectives<4, C>(theta, objectives);
 #endif
-}
-
-void AB_WIDE(int controller, const double* theta, double* objectives) {
 #if AB_WITH_WIDE
-  auvtune::for_controller(controller, [&]<template <typename> class C>() {
-    auvtune::wide_objectives<C>(theta, objectives);
-  });
-#else
-  std::abort();
+    constexpr int kWide = auvtune::kWideBatchLanes;
+    if (lanes == kWide) return auvtune::chunk_objectives<kWide, C>(theta, objectives);
 #endif
+    std::abort();
+  });
 }

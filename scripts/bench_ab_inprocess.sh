@@ -120,8 +120,7 @@ compile_side() {  # compile_side LABEL
   local tree="$work/$1"
   mapfile -t defs < <(eigen_definitions "$tree")
   g++ "${flags[@]}" "${defs[@]}" -I "$tree" -DAB_NAMESPACE="auvtune_ab_$1" -DAB_SCALAR="ab_$1_scalar" \
-      -DAB_LANES="ab_$1_lanes" -DAB_WIDE="ab_$1_wide" -DAB_CONTROLLERS="$mask" -DAB_WITH_LANES="$with_lanes" \
-      -DAB_WITH_WIDE="$with_wide" \
+      -DAB_CHUNK="ab_$1_chunk" -DAB_CONTROLLERS="$mask" -DAB_WITH_LANES="$with_lanes" -DAB_WITH_WIDE="$with_wide" \
       -c "$root/bench/ab_variant.cpp" -o "$work/$1.o"
 }
 sides="base $(git rev-parse --short "$base_sha") vs new $new_label${patch:+ + $(basename "$patch")}"
