@@ -28,28 +28,29 @@
 
 namespace auvtune {
 
-// Per-channel inputs and prepared peaks (prepare_peaks: clamped to the universe and
-// sorted) of the three channels x, y, ψ.
+// Per-channel inputs and prepared outputs (prepare_output: peaks clamped to the universe and
+// sorted, segment widths) of the three channels x, y, ψ.
 template <typename S>
 using PerChannel = std::array<S, 3>;
 template <typename S>
-using PeaksPerChannel = std::array<std::array<S, 3>, 3>;
+using OutputsPerChannel = std::array<PreparedOutput<S>, 3>;
 
 // The scheduler of the three channels on the project's scalar types. The batched rollout
 // overloads this for lane packs (controllers/fsmc_lanes.hpp).
 template <typename S>
 inline PerChannel<ChannelSchedule<S>> fsmc_schedule(const PerChannel<S>& a, const PerChannel<S>& b,
-                                                    const PeaksPerChannel<S>& lambda_peaks,
-                                                    const PeaksPerChannel<S>& k_peaks, const FuzzySettings& fz) {
-  const Universe<S> lu{S(fz.lambda_lo), S(fz.lambda_hi)};
-  const Universe<S> ku{S(fz.k_lo), S(fz.k_hi)};
+                                                    const OutputsPerChannel<S>& lambda, const OutputsPerChannel<S>& k,
+                                                    const FuzzySettings& fz) {
   if (fz.centroid == CentroidKind::kSampled) {
+    const Universe<S> lu{S(fz.lambda_lo), S(fz.lambda_hi)};
+    const Universe<S> ku{S(fz.k_lo), S(fz.k_hi)};
     PerChannel<ChannelSchedule<S>> out;
     for (int c = 0; c < 3; ++c)
-      out[c] = schedule_sampled(a[c], b[c], lambda_peaks[c], k_peaks[c], lu, ku, fz.centroid_samples);
+      out[c] = schedule_sampled(a[c], b[c], lambda[c].sorted_peaks(), k[c].sorted_peaks(), lu, ku,
+                                fz.centroid_samples);
     return out;
   }
-  return schedule_channels(a, b, lambda_peaks, k_peaks, lu, ku);
+  return schedule_channels(a, b, lambda, k);
 }
 
 template <typename S>
@@ -83,18 +84,15 @@ class Fsmc {
         lowpass_alpha_(1.0 - std::exp(-settings.step_s / settings.fuzzy.sdot_tau_s)),
         lambda_step_max_(settings.fuzzy.lambda_rate_max * settings.step_s),
         k_step_max_(settings.fuzzy.k_rate_max * settings.step_s) {
-    for (int c = 0; c < 3; ++c)
-      for (int t = 0; t < 3; ++t) {
-        lambda_peaks_[c][t] = theta[3 * c + t];
-        k_peaks_[c][t] = theta[9 + 3 * c + t];
-      }
+    const Universe<S> lambda_universe{S(fuzzy_.lambda_lo), S(fuzzy_.lambda_hi)};
+    const Universe<S> k_universe{S(fuzzy_.k_lo), S(fuzzy_.k_hi)};
     for (int c = 0; c < 3; ++c) {
       inv_s_range_[c] = 1.0 / fuzzy_.s_range[c];  // divisions hoisted out of the step
       inv_sdot_range_[c] = 1.0 / fuzzy_.sdot_range[c];
-      lambda_peaks_[c] = prepare_peaks(lambda_peaks_[c], S(fuzzy_.lambda_lo), S(fuzzy_.lambda_hi));
-      k_peaks_[c] = prepare_peaks(k_peaks_[c], S(fuzzy_.k_lo), S(fuzzy_.k_hi));
-      lambda_[c] = lambda_peaks_[c][1];  // the Med peak (after clamping and sorting)
-      k_[c] = k_peaks_[c][1];
+      lambda_out_[c] = prepare_output<S>({theta[3 * c], theta[3 * c + 1], theta[3 * c + 2]}, lambda_universe);
+      k_out_[c] = prepare_output<S>({theta[9 + 3 * c], theta[9 + 3 * c + 1], theta[9 + 3 * c + 2]}, k_universe);
+      lambda_[c] = med_peak(lambda_out_[c]);  // after clamping and sorting
+      k_[c] = med_peak(k_out_[c]);
       s_prev_[c] = S(0.0);
       sdot_filtered_[c] = S(0.0);
     }
@@ -113,7 +111,7 @@ class Fsmc {
       a[c] = min1(abs_of(s) * S(inv_s_range_[c]));
       b[c] = min1(abs_of(s_dot) * S(inv_sdot_range_[c]));
     }
-    const PerChannel<ChannelSchedule<S>> g = fsmc_schedule(a, b, lambda_peaks_, k_peaks_, fuzzy_);
+    const PerChannel<ChannelSchedule<S>> g = fsmc_schedule(a, b, lambda_out_, k_out_, fuzzy_);
     for (int c = 0; c < 3; ++c) {
       lambda_[c] = lambda_step_max_ > 0.0 ? rate_limited(lambda_[c], g[c].lambda, lambda_step_max_) : g[c].lambda;
       k_[c] = k_step_max_ > 0.0 ? rate_limited(k_[c], g[c].k, k_step_max_) : g[c].k;
@@ -134,6 +132,7 @@ class Fsmc {
   Vec3<S> k_in_force() const { return k_; }
 
  private:
+  static const S& med_peak(const PreparedOutput<S>& out) { return out.point[2]; }
   static S min1(const S& x) { return fuzzy_detail::min_(x, S(1.0)); }
   static S rate_limited(const S& in_force, const S& scheduled, double step_max) {
     return in_force + fuzzy_detail::clamp_(scheduled - in_force, S(-step_max), S(step_max));
@@ -142,7 +141,7 @@ class Fsmc {
   // The scheduler's ṡ input of channel c at this step (updates the held state).
   S estimate_sdot(int c, const S& s, const TrackingError<S>& err) {
     if (fuzzy_.sdot == SdotKind::kFixedLambda) {
-      const S s_fixed = err.e_dot[c] + lambda_peaks_[c][1] * err.e[c];
+      const S s_fixed = err.e_dot[c] + med_peak(lambda_out_[c]) * err.e[c];
       const S d = first_step_ ? S(0.0) : (s_fixed - s_prev_[c]) * S(inv_h_);
       s_prev_[c] = s_fixed;
       return d;
@@ -163,7 +162,7 @@ class Fsmc {
   double lowpass_alpha_;                  // α of the lowpass ṡ (SdotKind::kLowpass)
   double lambda_step_max_, k_step_max_;   // rate limits × control interval; 0 = off
   double inv_s_range_[3], inv_sdot_range_[3];
-  PeaksPerChannel<S> lambda_peaks_, k_peaks_;
+  OutputsPerChannel<S> lambda_out_, k_out_;
   Vec3<S> lambda_, k_, s_prev_, sdot_filtered_;
   bool first_step_ = true;
 };

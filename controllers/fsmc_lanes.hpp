@@ -42,31 +42,35 @@ inline bool inputs_in_lower_half(const Lanes<N>& a, const Lanes<N>& b) {
   return !any_lane(outside);
 }
 
+// Lane l of a prepared output on lanes: the prepared output of lane l's peaks, the same bits.
+template <int N>
+inline PreparedOutput<double> lane_of(const PreparedOutput<Lanes<N>>& out, int l) {
+  PreparedOutput<double> r;
+  for (int i = 0; i < 5; ++i) r.point[i] = out.point[i][l];
+  for (int i = 0; i < 4; ++i) r.width[i] = out.width[i][l];
+  r.midpoint = out.midpoint[l];
+  return r;
+}
+
 template <int N>
 inline PerChannel<ChannelSchedule<Lanes<N>>> fsmc_schedule(const PerChannel<Lanes<N>>& a,
                                                            const PerChannel<Lanes<N>>& b,
-                                                           const PeaksPerChannel<Lanes<N>>& lambda_peaks,
-                                                           const PeaksPerChannel<Lanes<N>>& k_peaks,
+                                                           const OutputsPerChannel<Lanes<N>>& lambda,
+                                                           const OutputsPerChannel<Lanes<N>>& k,
                                                            const FuzzySettings& fz) {
   using L = Lanes<N>;
-  if (fz.centroid == CentroidKind::kExact) {
-    const Universe<L> lu{L(fz.lambda_lo), L(fz.lambda_hi)};
-    const Universe<L> ku{L(fz.k_lo), L(fz.k_hi)};
-    return schedule_channels(a, b, lambda_peaks, k_peaks, lu, ku);
-  }
+  if (fz.centroid == CentroidKind::kExact) return schedule_channels(a, b, lambda, k);
   PerChannel<ChannelSchedule<L>> out;
   for (int l = 0; l < N; ++l) {
     PerChannel<double> al, bl;
-    PeaksPerChannel<double> lp, kp;
+    OutputsPerChannel<double> lo, ko;
     for (int c = 0; c < 3; ++c) {
       al[c] = a[c][l];
       bl[c] = b[c][l];
-      for (int t = 0; t < 3; ++t) {
-        lp[c][t] = lambda_peaks[c][t][l];
-        kp[c][t] = k_peaks[c][t][l];
-      }
+      lo[c] = lane_of(lambda[c], l);
+      ko[c] = lane_of(k[c], l);
     }
-    const PerChannel<ChannelSchedule<double>> g = fsmc_schedule<double>(al, bl, lp, kp, fz);
+    const PerChannel<ChannelSchedule<double>> g = fsmc_schedule<double>(al, bl, lo, ko, fz);
     for (int c = 0; c < 3; ++c) {
       out[c].lambda.set(l, g[c].lambda);
       out[c].k.set(l, g[c].k);

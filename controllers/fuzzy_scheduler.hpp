@@ -283,6 +283,30 @@ inline SegmentMoments<Scalar> segment_moments(const FiringStrengths<Scalar>& w) 
   return m;
 }
 
+// segment_shape_moments() for (u, v) = (w.low, w.med) of fire_lower_half, the same bits with
+// fewer operations. There u = min(1 − 2a, m) and v = min(2a, m) (m = max(1 − 2b, 2b)), so:
+// - v < u implies v ≤ ½: if v > ½ then 2a > ½, 1 − 2a is exact (Sterbenz) and below ½, so
+//   u ≤ 1 − 2a < v. Then 1 − v rounds to a value ≥ ½, and t* = max(1 − v, ½) selects 1 − v.
+// - v ≥ u implies u ≤ ½ (the same argument with the roles swapped: u > ½ needs 2a < ½, so
+//   v ≤ 2a < u), so t* = min(u, ½) selects u.
+// Hence t* = (v < u ? 1 − v : u), and the rising part's clip min(v, t*) is v in the first case
+// (v ≤ ½ ≤ t*) and u in the second (u ≤ v): min(u, v), the same operand. Every value here is a
+// number ≥ +0, so each select picks the same bits as the general form.
+template <typename Scalar>
+inline void segment_shape_moments_lower_half(const Scalar& u, const Scalar& v, Scalar& area, Scalar& moment) {
+  using namespace fuzzy_detail;
+  const Scalar one(1);
+  const Scalar t_star = select(v < u, one - v, u);
+  const Scalar fall_area = ramp_area_to_one_(u) - ramp_area_(u, one - t_star);
+  const Scalar fall_moment = fall_area - (ramp_moment_to_one_(u) - ramp_moment_(u, one - t_star));
+  const Scalar rise_clip = min_(u, v);  // ramp_area_(v, t*)'s min(v, t*), as argued above
+  const Scalar rise_area = ramp_area_to_one_(v) - (rise_clip * t_star - rise_clip * rise_clip * Scalar(0.5));
+  const Scalar rise_moment = ramp_moment_to_one_(v) - (rise_clip * t_star * t_star * Scalar(0.5) -
+                                                       rise_clip * rise_clip * rise_clip * Scalar(1.0 / 6.0));
+  area = fall_area + rise_area;
+  moment = fall_moment + rise_moment;
+}
+
 // segment_moments() for w.high = +0 (fire_lower_half), the same bits on segments 0–2;
 // segment 3 is +0 and centroid_from_prepared<3> leaves it out. With u = w.med ≥ +0 and
 // v = +0, segment_shape_moments computes: u > 0: t* = max(1, ½) = 1, R(u, +0) = Rm(u, +0) =
@@ -293,7 +317,7 @@ template <typename Scalar>
 inline SegmentMoments<Scalar> segment_moments_lower_half(const FiringStrengths<Scalar>& w) {
   SegmentMoments<Scalar> m;
   rising_part_moments(w.low, m.area[0], m.moment[0]);
-  segment_shape_moments(w.low, w.med, m.area[1], m.moment[1]);
+  segment_shape_moments_lower_half(w.low, w.med, m.area[1], m.moment[1]);
   falling_part_moments(w.med, m.area[2], m.moment[2]);  // f_{w_M, +0}, as argued above
   m.area[3] = Scalar(0);
   m.moment[3] = Scalar(0);
@@ -302,8 +326,7 @@ inline SegmentMoments<Scalar> segment_moments_lower_half(const FiringStrengths<S
 
 // Output peaks as the centroid needs them: clamped to [lo, hi] (the tuner bounds them by
 // the universe; the clamp keeps every segment width ≥ 0 so the result is a convex
-// combination inside [lo, hi]) and sorted ascending. Peaks are constant over a rollout, so
-// the FSMC prepares them once instead of once per step. Requires lo ≤ hi.
+// combination inside [lo, hi]) and sorted ascending. Requires lo ≤ hi.
 template <typename Scalar>
 inline std::array<Scalar, 3> prepare_peaks(const std::array<Scalar, 3>& peaks, const Scalar& lo,
                                            const Scalar& hi) {
@@ -314,29 +337,60 @@ inline std::array<Scalar, 3> prepare_peaks(const std::array<Scalar, 3>& peaks, c
   return {c_low, c_med, c_high};
 }
 
-// Exact centroid from precomputed segment moments and prepared (clamped, sorted) peaks.
+// One output variable as the centroid needs it: the breakpoints p0 = lo, p1..p3 = the
+// prepared peaks, p4 = hi, the widths p_{k+1} − p_k of the four segments (each ≥ +0) and the
+// universe midpoint (lo + hi)·½. They are constant over a rollout, so the FSMC prepares them
+// once instead of once per step; each is computed as the centroid computed it per step before,
+// so the centroid has the same bits.
+template <typename Scalar>
+struct PreparedOutput {
+  std::array<Scalar, 5> point;
+  std::array<Scalar, 4> width;
+  Scalar midpoint;
+  // The prepared peaks (prepare_peaks) p1, p2, p3.
+  std::array<Scalar, 3> sorted_peaks() const { return {point[1], point[2], point[3]}; }
+};
+
+template <typename Scalar>
+inline PreparedOutput<Scalar> prepare_output(const std::array<Scalar, 3>& peaks, const Universe<Scalar>& universe) {
+  const std::array<Scalar, 3> sorted = prepare_peaks(peaks, universe.lo, universe.hi);
+  PreparedOutput<Scalar> out;
+  out.point = {universe.lo, sorted[0], sorted[1], sorted[2], universe.hi};
+  for (int k = 0; k < 4; ++k) out.width[k] = out.point[k + 1] - out.point[k];
+  out.midpoint = (universe.lo + universe.hi) * Scalar(0.5);
+  return out;
+}
+
+// Exact centroid from precomputed segment moments and a prepared output.
 // Zero total area → universe midpoint (docs/model.md). kSegments = 3 leaves out segment 3,
 // for moments whose segment 3 is +0 (segment_moments_lower_half): its terms, W·(+0) and
 // W·(p·(+0) + W·(+0)) with a finite width W ≥ 0 and a finite peak p, are +0, and the sums
 // they would be added to start at +0 and are never −0, so leaving them out changes no bit.
 // (A NaN peak makes the width of segment 2 or lower NaN too: NaN area either way.)
+// The area's sum starts at its first term rather than at +0 + that term: a width ≥ +0 times
+// an area ≥ +0, neither of them ever −0, is never −0 (an underflow gives +0), and adding a
+// value that is not −0 to +0 gives its bits. The moment's sum keeps its +0: with a negative
+// peak its terms can be −0 (W = +0, or a product that underflows, e.g. peaks within 1e-176
+// of lo = −1e-160), and a sum of only −0 terms would then end at −0 instead of +0 with an
+// area > 0 (tests/fuzzy_scheduler_test.cpp has that case). ceres::Jet takes the general path
+// (kSegments = 4), which keeps +0 + term for the area too, so a Jet's derivative parts keep
+// their bits, −0 included.
 template <int kSegments = 4, typename Scalar>
-inline Scalar centroid_from_prepared(const SegmentMoments<Scalar>& m, const std::array<Scalar, 3>& sorted_peaks,
-                                     const Scalar& lo, const Scalar& hi) {
+inline Scalar centroid_from_prepared(const SegmentMoments<Scalar>& m, const PreparedOutput<Scalar>& out) {
   static_assert(kSegments == 3 || kSegments == 4, "the centroid sums segments 0-2 or 0-3");
-  const Scalar p[5] = {lo, sorted_peaks[0], sorted_peaks[1], sorted_peaks[2], hi};
-  Scalar area(0), moment(0);
-  for (int k = 0; k < kSegments; ++k) {
-    const Scalar width = p[k + 1] - p[k];
-    area += width * m.area[k];
-    moment += width * (p[k] * m.area[k] + width * m.moment[k]);
+  Scalar area = out.width[0] * m.area[0], moment(0);
+  if constexpr (kSegments == 4) area = Scalar(0) + area;
+  moment += out.width[0] * (out.point[0] * m.area[0] + out.width[0] * m.moment[0]);
+  for (int k = 1; k < kSegments; ++k) {
+    area += out.width[k] * m.area[k];
+    moment += out.width[k] * (out.point[k] * m.area[k] + out.width[k] * m.moment[k]);
   }
   // (Both sides are computed; with area = 0 the quotient is inf/NaN and not selected.)
   const auto fired = Scalar(0) < area;
   // ceres::Jet divides by multiplying with the reciprocal; doing the same here keeps the
   // double and the Jet rollouts bit-identical (a 1-ulp difference is amplified by the
   // chattering band, docs/indices.md).
-  return select(fired, moment * (Scalar(1) / area), (lo + hi) * Scalar(0.5));
+  return select(fired, moment * (Scalar(1) / area), out.midpoint);
 }
 
 // Exact centroid from precomputed segment moments; peaks in any order.
@@ -344,7 +398,7 @@ template <typename Scalar>
 inline Scalar centroid_from_moments(const SegmentMoments<Scalar>& m,
                                     const std::array<Scalar, 3>& peaks, const Scalar& lo,
                                     const Scalar& hi) {
-  return centroid_from_prepared(m, prepare_peaks(peaks, lo, hi), lo, hi);
+  return centroid_from_prepared(m, prepare_output(peaks, Universe<Scalar>{lo, hi}));
 }
 
 // Exact centroid of max(min(w_L, Low), min(w_M, Med), min(w_H, High)) over [lo, hi].
@@ -392,50 +446,36 @@ struct ChannelSchedule {
 // Both outputs' centroids from one channel's segment moments (kSegments as in
 // centroid_from_prepared).
 template <int kSegments, typename Scalar>
-inline ChannelSchedule<Scalar> both_centroids(const SegmentMoments<Scalar>& m,
-                                              const std::array<Scalar, 3>& lambda_sorted_peaks,
-                                              const std::array<Scalar, 3>& k_sorted_peaks,
-                                              const Universe<Scalar>& lambda_universe,
-                                              const Universe<Scalar>& k_universe) {
-  return {centroid_from_prepared<kSegments>(m, lambda_sorted_peaks, lambda_universe.lo, lambda_universe.hi),
-          centroid_from_prepared<kSegments>(m, k_sorted_peaks, k_universe.lo, k_universe.hi)};
+inline ChannelSchedule<Scalar> both_centroids(const SegmentMoments<Scalar>& m, const PreparedOutput<Scalar>& lambda,
+                                              const PreparedOutput<Scalar>& k) {
+  return {centroid_from_prepared<kSegments>(m, lambda), centroid_from_prepared<kSegments>(m, k)};
 }
 
-// One firing, both outputs, peaks already prepared (prepare_peaks), by the general formulas.
+// One firing, both outputs (prepared by prepare_output), by the general formulas.
 template <typename Scalar>
-inline ChannelSchedule<Scalar> schedule_general(const Scalar& a, const Scalar& b,
-                                                const std::array<Scalar, 3>& lambda_sorted_peaks,
-                                                const std::array<Scalar, 3>& k_sorted_peaks,
-                                                const Universe<Scalar>& lambda_universe,
-                                                const Universe<Scalar>& k_universe) {
-  return both_centroids<4>(segment_moments(fire(a, b)), lambda_sorted_peaks, k_sorted_peaks, lambda_universe,
-                           k_universe);
+inline ChannelSchedule<Scalar> schedule_general(const Scalar& a, const Scalar& b, const PreparedOutput<Scalar>& lambda,
+                                                const PreparedOutput<Scalar>& k) {
+  return both_centroids<4>(segment_moments(fire(a, b)), lambda, k);
 }
 
 // The same for inputs in the lower half (inputs_in_lower_half; the note at the top): the
 // same bits with about a third fewer operations.
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule_lower_half(const Scalar& a, const Scalar& b,
-                                                   const std::array<Scalar, 3>& lambda_sorted_peaks,
-                                                   const std::array<Scalar, 3>& k_sorted_peaks,
-                                                   const Universe<Scalar>& lambda_universe,
-                                                   const Universe<Scalar>& k_universe) {
-  return both_centroids<3>(segment_moments_lower_half(fire_lower_half(a, b)), lambda_sorted_peaks, k_sorted_peaks,
-                           lambda_universe, k_universe);
+                                                   const PreparedOutput<Scalar>& lambda,
+                                                   const PreparedOutput<Scalar>& k) {
+  return both_centroids<3>(segment_moments_lower_half(fire_lower_half(a, b)), lambda, k);
 }
 
-// One channel's firing, both outputs, peaks already prepared. The lower-half test needs no
-// clamp before it: it is true only for inputs in [+0, ½], which clamping leaves as they are,
-// and the general path clamps in fire().
+// One channel's firing, both outputs prepared. The lower-half test needs no clamp before it:
+// it is true only for inputs in [+0, ½], which clamping leaves as they are, and the general
+// path clamps in fire().
 template <typename Scalar>
 inline ChannelSchedule<Scalar> schedule_prepared(const Scalar& a, const Scalar& b,
-                                                 const std::array<Scalar, 3>& lambda_sorted_peaks,
-                                                 const std::array<Scalar, 3>& k_sorted_peaks,
-                                                 const Universe<Scalar>& lambda_universe,
-                                                 const Universe<Scalar>& k_universe) {
-  if (inputs_in_lower_half(a, b))
-    return schedule_lower_half(a, b, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
-  return schedule_general(a, b, lambda_sorted_peaks, k_sorted_peaks, lambda_universe, k_universe);
+                                                 const PreparedOutput<Scalar>& lambda,
+                                                 const PreparedOutput<Scalar>& k) {
+  if (inputs_in_lower_half(a, b)) return schedule_lower_half(a, b, lambda, k);
+  return schedule_general(a, b, lambda, k);
 }
 
 // The FSMC's per-step call: every channel's schedule_prepared, the same bits. When all the
@@ -446,9 +486,7 @@ inline ChannelSchedule<Scalar> schedule_prepared(const Scalar& a, const Scalar& 
 template <typename Scalar, std::size_t kChannels>
 inline std::array<ChannelSchedule<Scalar>, kChannels> schedule_channels(
     const std::array<Scalar, kChannels>& a, const std::array<Scalar, kChannels>& b,
-    const std::array<std::array<Scalar, 3>, kChannels>& lambda_sorted_peaks,
-    const std::array<std::array<Scalar, 3>, kChannels>& k_sorted_peaks, const Universe<Scalar>& lambda_universe,
-    const Universe<Scalar>& k_universe) {
+    const std::array<PreparedOutput<Scalar>, kChannels>& lambda, const std::array<PreparedOutput<Scalar>, kChannels>& k) {
   std::array<ChannelSchedule<Scalar>, kChannels> out;
   std::array<bool, kChannels> in_lower_half;  // each channel tested once
   bool all_in_lower_half = true;
@@ -458,20 +496,16 @@ inline std::array<ChannelSchedule<Scalar>, kChannels> schedule_channels(
   }
   if (!all_in_lower_half) {  // schedule_prepared's choice, channel by channel
     for (std::size_t c = 0; c < kChannels; ++c)
-      out[c] = in_lower_half[c] ? schedule_lower_half(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c],
-                                                      lambda_universe, k_universe)
-                                : schedule_general(a[c], b[c], lambda_sorted_peaks[c], k_sorted_peaks[c],
-                                                   lambda_universe, k_universe);
+      out[c] = in_lower_half[c] ? schedule_lower_half(a[c], b[c], lambda[c], k[c])
+                                : schedule_general(a[c], b[c], lambda[c], k[c]);
     return out;
   }
   std::array<FiringStrengths<Scalar>, kChannels> w;
   for (std::size_t c = 0; c < kChannels; ++c) w[c] = fire_lower_half(a[c], b[c]);
   std::array<SegmentMoments<Scalar>, kChannels> m;
   for (std::size_t c = 0; c < kChannels; ++c) m[c] = segment_moments_lower_half(w[c]);
-  for (std::size_t c = 0; c < kChannels; ++c)
-    out[c].lambda = centroid_from_prepared<3>(m[c], lambda_sorted_peaks[c], lambda_universe.lo, lambda_universe.hi);
-  for (std::size_t c = 0; c < kChannels; ++c)
-    out[c].k = centroid_from_prepared<3>(m[c], k_sorted_peaks[c], k_universe.lo, k_universe.hi);
+  for (std::size_t c = 0; c < kChannels; ++c) out[c].lambda = centroid_from_prepared<3>(m[c], lambda[c]);
+  for (std::size_t c = 0; c < kChannels; ++c) out[c].k = centroid_from_prepared<3>(m[c], k[c]);
   return out;
 }
 
@@ -482,8 +516,7 @@ inline ChannelSchedule<Scalar> schedule(const Scalar& a, const Scalar& b,
                                         const std::array<Scalar, 3>& k_peaks,
                                         const Universe<Scalar>& lambda_universe,
                                         const Universe<Scalar>& k_universe) {
-  return schedule_prepared(a, b, prepare_peaks(lambda_peaks, lambda_universe.lo, lambda_universe.hi),
-                           prepare_peaks(k_peaks, k_universe.lo, k_universe.hi), lambda_universe, k_universe);
+  return schedule_prepared(a, b, prepare_output(lambda_peaks, lambda_universe), prepare_output(k_peaks, k_universe));
 }
 
 // The same with the sampled reference centroid.

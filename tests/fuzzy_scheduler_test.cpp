@@ -395,8 +395,8 @@ TEST(FuzzySchedulerLowerHalf, SameBitsAsTheGeneralPath) {
   for (int peak_set = 0; peak_set < 40; ++peak_set) {
     // random_case supplies peaks (generic, coincident, on an edge) and a universe, some with lo < 0.
     const Case c = random_case(rng), d = random_case(rng);
-    const Peaks lambda_sorted = prepare_peaks(c.peaks, c.lo, c.hi), k_sorted = prepare_peaks(d.peaks, d.lo, d.hi);
     const Universe<double> lu{c.lo, c.hi}, ku{d.lo, d.hi};
+    const PreparedOutput<double> lambda_out = prepare_output(c.peaks, lu), k_out = prepare_output(d.peaks, ku);
     for (const double a : inputs)
       for (const double b : inputs) {
         ASSERT_TRUE(inputs_in_lower_half(a, b)) << a << " " << b;
@@ -409,8 +409,8 @@ TEST(FuzzySchedulerLowerHalf, SameBitsAsTheGeneralPath) {
           ASSERT_EQ(bits(m.area[k]), bits(m_half.area[k])) << "segment " << k << " at " << a << " " << b;
           ASSERT_EQ(bits(m.moment[k]), bits(m_half.moment[k])) << "segment " << k << " at " << a << " " << b;
         }
-        const ChannelSchedule<double> g = schedule_general(a, b, lambda_sorted, k_sorted, lu, ku);
-        const ChannelSchedule<double> h = schedule_lower_half(a, b, lambda_sorted, k_sorted, lu, ku);
+        const ChannelSchedule<double> g = schedule_general(a, b, lambda_out, k_out);
+        const ChannelSchedule<double> h = schedule_lower_half(a, b, lambda_out, k_out);
         ASSERT_EQ(bits(g.lambda), bits(h.lambda)) << a << " " << b << " peak set " << peak_set;
         ASSERT_EQ(bits(g.k), bits(h.k)) << a << " " << b << " peak set " << peak_set;
         // schedule_prepared takes the lower half here, and schedule() (which prepares the
@@ -422,6 +422,75 @@ TEST(FuzzySchedulerLowerHalf, SameBitsAsTheGeneralPath) {
       }
   }
   EXPECT_EQ(cases, 40 * 49 * 49);
+}
+
+// The centroid as docs/model.md writes it, summed segment by segment from +0 with each width
+// taken from the breakpoints at the call: prepare_output computes the widths and the midpoint
+// once, and centroid_from_prepared starts the area's sum at its first term. Same bits, for
+// the general moments (4 segments) and the lower half's (3), universes with lo < 0 included
+// (a moment term can be −0 there), degenerate peaks, and inputs that fire no rule.
+double centroid_segment_by_segment(const SegmentMoments<double>& m, const Peaks& sorted, double lo, double hi) {
+  const double p[5] = {lo, sorted[0], sorted[1], sorted[2], hi};
+  double area = 0.0, moment = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const double width = p[k + 1] - p[k];
+    area += width * m.area[k];
+    moment += width * (p[k] * m.area[k] + width * m.moment[k]);
+  }
+  return 0.0 < area ? moment * (1.0 / area) : (lo + hi) * 0.5;
+}
+
+TEST(FuzzySchedulerCentroid, PreparedOutputGivesTheSegmentBySegmentBits) {
+  std::mt19937_64 rng(57);
+  const std::vector<double> half = lower_half_inputs(rng);
+  int lower = 0, general = 0, unfired = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Case c = random_case(rng);
+    const Peaks sorted = prepare_peaks(c.peaks, c.lo, c.hi);
+    const PreparedOutput<double> out = prepare_output(c.peaks, Universe<double>{c.lo, c.hi});
+    ASSERT_EQ(bits(out.midpoint), bits((c.lo + c.hi) * 0.5));
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(bits(out.sorted_peaks()[k]), bits(sorted[k]));
+    // General moments at the case's inputs, or none fired (the midpoint).
+    const FiringStrengths<double> w = i % 50 == 0 ? FiringStrengths<double>{0.0, 0.0, 0.0} : fire(c.a, c.b);
+    const SegmentMoments<double> m = segment_moments(w);
+    ASSERT_EQ(bits(centroid_from_prepared<4>(m, out)), bits(centroid_segment_by_segment(m, sorted, c.lo, c.hi)))
+        << "case " << i;
+    ++(i % 50 == 0 ? unfired : general);
+    // Lower-half moments (segment 3 is +0, which the reference adds and the 3-segment sum leaves out).
+    const double a = half[rng() % half.size()], b = half[rng() % half.size()];
+    const SegmentMoments<double> m_half = segment_moments_lower_half(fire_lower_half(a, b));
+    ASSERT_EQ(bits(centroid_from_prepared<3>(m_half, out)),
+              bits(centroid_segment_by_segment(m_half, sorted, c.lo, c.hi)))
+        << "case " << i << " at " << a << " " << b;
+    ++lower;
+  }
+  EXPECT_GT(unfired, 300);
+  EXPECT_GT(general, 19000);
+  EXPECT_EQ(lower, 20000);
+}
+
+// Where the moment's sum must start at +0: the peaks within a few ulp of lo = −1e-160, so every
+// moment term of segments 0-2 underflows to −0 while the area stays > 0. Summed from +0 the
+// centroid is +0; a sum started at its first term would end at −0.
+TEST(FuzzySchedulerCentroid, AMomentOfOnlyMinusZeroTermsSumsToPlusZero) {
+  const double lo = -1e-160, hi = 1.0;
+  const double p0 = std::nextafter(lo, 1.0), p1 = std::nextafter(p0, 1.0), p2 = std::nextafter(p1, 1.0);
+  const PreparedOutput<double> out = prepare_output<double>({p0, p1, p2}, Universe<double>{lo, hi});
+  int minus_zero_terms = 0;
+  for (const double a : {0.1, 0.25, 0.4})
+    for (const double b : {0.0, 0.25, 0.5}) {
+      const SegmentMoments<double> m = segment_moments_lower_half(fire_lower_half(a, b));
+      bool all_minus_zero = true;
+      for (int k = 0; k < 3; ++k) {
+        const double term = out.width[k] * (out.point[k] * m.area[k] + out.width[k] * m.moment[k]);
+        all_minus_zero = all_minus_zero && bits(term) == bits(-0.0);
+      }
+      minus_zero_terms += all_minus_zero;
+      const double y = centroid_from_prepared<3>(m, out);
+      EXPECT_EQ(bits(y), bits(centroid_segment_by_segment(m, out.sorted_peaks(), lo, hi))) << a << " " << b;
+      EXPECT_EQ(bits(y), bits(0.0)) << a << " " << b;
+    }
+  EXPECT_EQ(minus_zero_terms, 9);  // the case this test is about
 }
 
 TEST(FuzzySchedulerLowerHalf, TheTestIsOnTheBitsAndLeavesOutMinusZeroAndNaN) {
@@ -495,7 +564,7 @@ std::vector<double> channel_inputs(std::mt19937_64& rng) {
 
 struct ChannelsCase {
   std::array<double, 3> a, b;
-  std::array<Peaks, 3> lambda_sorted, k_sorted;
+  std::array<PreparedOutput<double>, 3> lambda, k;
 };
 
 // Three channels with peaks from random_case: usually every channel in the lower half (the
@@ -508,8 +577,8 @@ ChannelsCase random_channels(std::mt19937_64& rng, const std::vector<double>& in
     c.a[ch] = half(rng);
     c.b[ch] = half(rng);
     Case l = random_case(rng), k = random_case(rng);
-    c.lambda_sorted[ch] = prepare_peaks(l.peaks, lo_l, hi_l);
-    c.k_sorted[ch] = prepare_peaks(k.peaks, lo_k, hi_k);
+    c.lambda[ch] = prepare_output(l.peaks, Universe<double>{lo_l, hi_l});
+    c.k[ch] = prepare_output(k.peaks, Universe<double>{lo_k, hi_k});
   }
   if (rng() % 2 == 0) {
     const int ch = static_cast<int>(rng() % 3);
@@ -529,20 +598,20 @@ TEST(FuzzySchedulerChannels, EveryChannelHasTheBitsOfTheGeneralPath) {
   for (const double a : inputs)
     for (const double b : inputs) {
       const Case c = random_case(rng);
-      const Peaks lp = prepare_peaks(c.peaks, lu.lo, lu.hi), kp = prepare_peaks(c.peaks, ku.lo, ku.hi);
-      const ChannelSchedule<double> g = schedule_general(a, b, lp, kp, lu, ku);
-      const ChannelSchedule<double> p = schedule_prepared(a, b, lp, kp, lu, ku);
+      const PreparedOutput<double> lp = prepare_output(c.peaks, lu), kp = prepare_output(c.peaks, ku);
+      const ChannelSchedule<double> g = schedule_general(a, b, lp, kp);
+      const ChannelSchedule<double> p = schedule_prepared(a, b, lp, kp);
       ASSERT_EQ(bits(g.lambda), bits(p.lambda)) << a << " " << b;
       ASSERT_EQ(bits(g.k), bits(p.k)) << a << " " << b;
     }
   int all_lower = 0, mixed = 0;
   for (int i = 0; i < 4000; ++i) {
     const ChannelsCase c = random_channels(rng, inputs, lu.lo, lu.hi, ku.lo, ku.hi);
-    const std::array<ChannelSchedule<double>, 3> out = schedule_channels(c.a, c.b, c.lambda_sorted, c.k_sorted, lu, ku);
+    const std::array<ChannelSchedule<double>, 3> out = schedule_channels(c.a, c.b, c.lambda, c.k);
     bool lower = true;
     for (int ch = 0; ch < 3; ++ch) {
       lower = lower && inputs_in_lower_half(c.a[ch], c.b[ch]);
-      const ChannelSchedule<double> g = schedule_general(c.a[ch], c.b[ch], c.lambda_sorted[ch], c.k_sorted[ch], lu, ku);
+      const ChannelSchedule<double> g = schedule_general(c.a[ch], c.b[ch], c.lambda[ch], c.k[ch]);
       ASSERT_EQ(bits(g.lambda), bits(out[ch].lambda)) << "case " << i << " channel " << ch;
       ASSERT_EQ(bits(g.k), bits(out[ch].k)) << "case " << i << " channel " << ch;
     }
@@ -551,6 +620,14 @@ TEST(FuzzySchedulerChannels, EveryChannelHasTheBitsOfTheGeneralPath) {
   // Both branches of schedule_channels were taken, many times.
   EXPECT_GT(all_lower, 1000);
   EXPECT_GT(mixed, 1000);
+}
+
+// Lane l of a prepared output on lanes set to a prepared output on doubles.
+template <int N>
+void set_lane(PreparedOutput<Lanes<N>>& out, int l, const PreparedOutput<double>& lane) {
+  for (int i = 0; i < 5; ++i) out.point[i].set(l, lane.point[i]);
+  for (int i = 0; i < 4; ++i) out.width[i].set(l, lane.width[i]);
+  out.midpoint.set(l, lane.midpoint);
 }
 
 // The same on lane packs: lane l of schedule_channels on Lanes<N> is the double schedule of
@@ -562,10 +639,9 @@ void check_lane_channels() {
   std::mt19937_64 rng(N);
   const std::vector<double> inputs = channel_inputs(rng);
   const Universe<double> lu{0.1, 10.0}, ku{0.1, 150.0};
-  const Universe<L> lu_l{L(lu.lo), L(lu.hi)}, ku_l{L(ku.lo), L(ku.hi)};
   for (int pack = 0; pack < 200; ++pack) {
     std::array<L, 3> a, b;
-    std::array<std::array<L, 3>, 3> lp, kp;
+    std::array<PreparedOutput<L>, 3> lp, kp;
     std::vector<ChannelsCase> lanes;
     const bool one_outside = pack % 2 == 1;
     for (int l = 0; l < N; ++l) {
@@ -582,17 +658,15 @@ void check_lane_channels() {
       for (int ch = 0; ch < 3; ++ch) {
         a[ch].set(l, c.a[ch]);
         b[ch].set(l, c.b[ch]);
-        for (int t = 0; t < 3; ++t) {
-          lp[ch][t].set(l, c.lambda_sorted[ch][t]);
-          kp[ch][t].set(l, c.k_sorted[ch][t]);
-        }
+        set_lane(lp[ch], l, c.lambda[ch]);
+        set_lane(kp[ch], l, c.k[ch]);
       }
       lanes.push_back(c);
     }
-    const std::array<ChannelSchedule<L>, 3> out = schedule_channels(a, b, lp, kp, lu_l, ku_l);
+    const std::array<ChannelSchedule<L>, 3> out = schedule_channels(a, b, lp, kp);
     for (int l = 0; l < N; ++l) {
       const ChannelsCase& c = lanes[l];
-      const std::array<ChannelSchedule<double>, 3> d = schedule_channels(c.a, c.b, c.lambda_sorted, c.k_sorted, lu, ku);
+      const std::array<ChannelSchedule<double>, 3> d = schedule_channels(c.a, c.b, c.lambda, c.k);
       for (int ch = 0; ch < 3; ++ch) {
         ASSERT_EQ(bits(d[ch].lambda), bits(out[ch].lambda[l])) << "pack " << pack << " lane " << l << " channel " << ch;
         ASSERT_EQ(bits(d[ch].k), bits(out[ch].k[l])) << "pack " << pack << " lane " << l << " channel " << ch;
@@ -615,9 +689,14 @@ TEST(FuzzySchedulerChannels, JetsTakeTheGeneralPathPerChannel) {
   const std::array<J, 3> a = {J(0.25, 0), J(0.0, 1), J(0.75)}, b = {J(0.125), J(0.5, 0), J(0.3, 1)};
   const std::array<std::array<J, 3>, 3> lp = {{{J(1.0), J(4.0, 0), J(8.0)}, {J(0.5), J(0.5), J(9.0)}, {J(2.0), J(3.0), J(3.0, 1)}}};
   const std::array<std::array<J, 3>, 3> kp = {{{J(10.0), J(40.0), J(90.0, 1)}, {J(5.0, 0), J(60.0), J(150.0)}, {J(0.1), J(20.0), J(30.0)}}};
-  const std::array<ChannelSchedule<J>, 3> out = schedule_channels(a, b, lp, kp, lu, ku);
+  std::array<PreparedOutput<J>, 3> lo, ko;
   for (int ch = 0; ch < 3; ++ch) {
-    const ChannelSchedule<J> g = schedule_general(a[ch], b[ch], lp[ch], kp[ch], lu, ku);
+    lo[ch] = prepare_output(lp[ch], lu);
+    ko[ch] = prepare_output(kp[ch], ku);
+  }
+  const std::array<ChannelSchedule<J>, 3> out = schedule_channels(a, b, lo, ko);
+  for (int ch = 0; ch < 3; ++ch) {
+    const ChannelSchedule<J> g = schedule_general(a[ch], b[ch], lo[ch], ko[ch]);
     EXPECT_EQ(bits(g.lambda.a), bits(out[ch].lambda.a)) << ch;
     EXPECT_EQ(bits(g.k.a), bits(out[ch].k.a)) << ch;
     for (int d = 0; d < 2; ++d) {
