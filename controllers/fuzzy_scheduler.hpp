@@ -18,8 +18,9 @@
 //
 // Everything is a template on the scalar so ceres::Jet can flow through. Branches are
 // comparisons only (Jet compares the value part), no std:: math is called, and nothing
-// allocates: one channel's firing and both centroids are about 250 operations, about 150
-// in the lower half (below).
+// allocates: one channel's firing and both centroids are about 250 operations, fewer than 150
+// in the lower half (below). What is constant over a rollout (each output's segment widths and
+// midpoint) is prepared once (prepare_output).
 //
 // ----------------------------------------------------------------------------------
 // Geometry of the exact centroid
