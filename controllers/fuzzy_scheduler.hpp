@@ -341,8 +341,8 @@ inline std::array<Scalar, 3> prepare_peaks(const std::array<Scalar, 3>& peaks, c
 // One output variable as the centroid needs it: the breakpoints p0 = lo, p1..p3 = the
 // prepared peaks, p4 = hi, the widths p_{k+1} − p_k of the four segments (each ≥ +0) and the
 // universe midpoint (lo + hi)·½. They are constant over a rollout, so the FSMC prepares them
-// once instead of once per step; each is computed as the centroid computed it per step before,
-// so the centroid has the same bits.
+// once instead of once per step, each with the operation the centroid's formula names, so the
+// centroid has the bits of the per-step form (tests/fuzzy_scheduler_test.cpp compares them).
 template <typename Scalar>
 struct PreparedOutput {
   std::array<Scalar, 5> point;
