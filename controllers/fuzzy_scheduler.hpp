@@ -130,16 +130,23 @@ inline S tri_(const S& x, const S& a, const S& b, const S& c) {
   return (c - x) / (c - b);
 }
 
-// R(c, x) and Rm(c, x) above (c, x ∈ [0, 1]).
+// R(c, x) and Rm(c, x) above (c, x ∈ [0, 1]), from the clip m = min(c, x) when the caller
+// knows it (segment_shape_moments_lower_half), or computing it.
 template <typename S>
-inline S ramp_area_(const S& c, const S& x) {
-  const S m = min_(c, x);
+inline S ramp_area_clipped_(const S& m, const S& x) {
   return m * x - m * m * S(0.5);
 }
 template <typename S>
-inline S ramp_moment_(const S& c, const S& x) {
-  const S m = min_(c, x);
+inline S ramp_moment_clipped_(const S& m, const S& x) {
   return m * x * x * S(0.5) - m * m * m * S(1.0 / 6.0);  // 1/6 rounded once, as S(1)/S(6) would be
+}
+template <typename S>
+inline S ramp_area_(const S& c, const S& x) {
+  return ramp_area_clipped_(min_(c, x), x);
+}
+template <typename S>
+inline S ramp_moment_(const S& c, const S& x) {
+  return ramp_moment_clipped_(min_(c, x), x);
 }
 
 // R(c, 1) and Rm(c, 1) for c ∈ [0, 1], the same bits: there min(c, 1) selects c, c·1 = c
@@ -298,12 +305,12 @@ inline void segment_shape_moments_lower_half(const Scalar& u, const Scalar& v, S
   using namespace fuzzy_detail;
   const Scalar one(1);
   const Scalar t_star = select(v < u, one - v, u);
-  const Scalar fall_area = ramp_area_to_one_(u) - ramp_area_(u, one - t_star);
-  const Scalar fall_moment = fall_area - (ramp_moment_to_one_(u) - ramp_moment_(u, one - t_star));
-  const Scalar rise_clip = min_(u, v);  // ramp_area_(v, t*)'s min(v, t*), as argued above
-  const Scalar rise_area = ramp_area_to_one_(v) - (rise_clip * t_star - rise_clip * rise_clip * Scalar(0.5));
-  const Scalar rise_moment = ramp_moment_to_one_(v) - (rise_clip * t_star * t_star * Scalar(0.5) -
-                                                       rise_clip * rise_clip * rise_clip * Scalar(1.0 / 6.0));
+  const Scalar fall_end = one - t_star;
+  const Scalar fall_area = ramp_area_to_one_(u) - ramp_area_(u, fall_end);
+  const Scalar fall_moment = fall_area - (ramp_moment_to_one_(u) - ramp_moment_(u, fall_end));
+  const Scalar rise_clip = min_(u, v);  // min(v, t*), as argued above
+  const Scalar rise_area = ramp_area_to_one_(v) - ramp_area_clipped_(rise_clip, t_star);
+  const Scalar rise_moment = ramp_moment_to_one_(v) - ramp_moment_clipped_(rise_clip, t_star);
   area = fall_area + rise_area;
   moment = fall_moment + rise_moment;
 }
