@@ -153,6 +153,34 @@ TEST(Lanes, SinCosSkipsTheReductionOnlyWhenEveryLaneIsBelowTheBound) {
   check_reduction_edges<16>();
 }
 
+// any_lane and all_lanes against a lane-by-lane reduction, for every pattern of true lanes
+// of every chunk layout: one lane, 2, 3 (odd: scalar chunks), 4, 8 (two chunks of 4) and 16
+// (two chunks of 8, joined and then folded to 4 lanes before the test).
+template <int N>
+void check_every_mask_pattern() {
+  for (std::uint32_t pattern = 0; pattern < (1u << N); ++pattern) {
+    LaneMask<N> m = LaneMask<N>::all(false);
+    bool any = false, all = true;
+    for (int l = 0; l < N; ++l) {
+      const bool lane = ((pattern >> l) & 1u) != 0;
+      m.set(l, lane);
+      any = any || lane;
+      all = all && lane;
+    }
+    ASSERT_EQ(any_lane(m), any) << "N=" << N << " pattern " << pattern;
+    ASSERT_EQ(all_lanes(m), all) << "N=" << N << " pattern " << pattern;
+  }
+}
+
+TEST(Lanes, AnyAndAllLanesForEveryPattern) {
+  check_every_mask_pattern<1>();
+  check_every_mask_pattern<2>();
+  check_every_mask_pattern<3>();
+  check_every_mask_pattern<4>();
+  check_every_mask_pattern<8>();
+  check_every_mask_pattern<16>();
+}
+
 TEST(Lanes, MaskHelpers) {
   const LaneMask<4> m = LaneMask<4>::first(3);
   EXPECT_TRUE(m[0] && m[1] && m[2]);
