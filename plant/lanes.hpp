@@ -223,27 +223,27 @@ inline LaneMask<N> operator!(const LaneMask<N>& a) {
   return r;
 }
 namespace lanes_detail {
-// Whether any bit of a mask chunk is set (any_bits) or every bit is (all_bits): one vptest
-// where the build has it. GCC 12 reduces a vector chunk with | or & one lane at a time
-// otherwise (a vmovq or vpextrq and an integer op per lane: 9 instructions for a ymm chunk,
-// about 20 for a zmm one in the AVX-512 kernel, at every such test of every step). An 8-wide
-// chunk is folded to 4 lanes first (its two halves | or &), which is valid with or without
-// AVX-512 in the calling function.
-typedef long long PtestLL4 __attribute__((vector_size(32)));
-typedef long long PtestLL2 __attribute__((vector_size(16)));
+// Whether any lane of a mask chunk is true (any_true) or every lane is (all_true), read from
+// the lanes' sign bits with one vmovmskpd: every mask lane is all ones or all zeros
+// (comparisons, the >> 63 of is_finite and the like, set(), and the logical operators above
+// all keep it so). GCC 12 reduces a vector chunk with | or & one lane at a time otherwise (a
+// vmovq or vpextrq and an integer op per lane: about 9 instructions for a ymm chunk, about 20
+// for a zmm one in the AVX-512 kernel), at each such test of every step. An 8-wide chunk is
+// folded to 4 lanes first (its two halves | or &), which is valid with or without AVX-512 in
+// the calling function.
 template <typename I>
-inline bool any_bits(const I& x) {
+inline bool any_true(const I& x) {
   if constexpr (std::is_same_v<I, std::int64_t>) {
     return x != 0;
 #if defined(__AVX__)
   } else if constexpr (std::is_same_v<I, I64x8>) {
-    return any_bits(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) | __builtin_shufflevector(x, x, 4, 5, 6, 7)));
+    return any_true(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) | __builtin_shufflevector(x, x, 4, 5, 6, 7)));
   } else if constexpr (std::is_same_v<I, I64x4>) {
-    return !__builtin_ia32_ptestz256(reinterpret_cast<PtestLL4>(x), reinterpret_cast<PtestLL4>(x));
+    return __builtin_ia32_movmskpd256(reinterpret_cast<F64x4>(x)) != 0;
 #endif
-#if defined(__SSE4_1__)
+#if defined(__SSE2__)
   } else if constexpr (std::is_same_v<I, I64x2>) {
-    return !__builtin_ia32_ptestz128(reinterpret_cast<PtestLL2>(x), reinterpret_cast<PtestLL2>(x));
+    return __builtin_ia32_movmskpd(reinterpret_cast<F64x2>(x)) != 0;
 #endif
   } else {
     std::int64_t r = 0;
@@ -252,42 +252,40 @@ inline bool any_bits(const I& x) {
   }
 }
 template <typename I>
-inline bool all_bits(const I& x) {
+inline bool all_true(const I& x) {
   if constexpr (std::is_same_v<I, std::int64_t>) {
-    return x == -1;
+    return x != 0;
 #if defined(__AVX__)
   } else if constexpr (std::is_same_v<I, I64x8>) {
-    return all_bits(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) & __builtin_shufflevector(x, x, 4, 5, 6, 7)));
+    return all_true(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) & __builtin_shufflevector(x, x, 4, 5, 6, 7)));
   } else if constexpr (std::is_same_v<I, I64x4>) {
-    return __builtin_ia32_ptestc256(reinterpret_cast<PtestLL4>(x), PtestLL4{} - 1);  // (~x & ones) == 0
+    return __builtin_ia32_movmskpd256(reinterpret_cast<F64x4>(x)) == 0xf;
 #endif
-#if defined(__SSE4_1__)
+#if defined(__SSE2__)
   } else if constexpr (std::is_same_v<I, I64x2>) {
-    return __builtin_ia32_ptestc128(reinterpret_cast<PtestLL2>(x), PtestLL2{} - 1);
+    return __builtin_ia32_movmskpd(reinterpret_cast<F64x2>(x)) == 0x3;
 #endif
   } else {
     std::int64_t r = -1;
     for (int l = 0; l < static_cast<int>(sizeof(I) / sizeof(std::int64_t)); ++l) r &= x[l];
-    return r == -1;
+    return r != 0;
   }
 }
 }  // namespace lanes_detail
 
-// any_lane / all_lanes reduce the chunks with | / & first (K − 1 vector operations) and then
-// the one chunk that is left (lanes_detail::any_bits / all_bits). Every mask lane is all ones
-// or all zeros (comparisons, the >> 63 of is_finite and the like, set(), and the logical
-// operators above all keep it so), so "every bit set" is "every lane true".
+// any_lane / all_lanes reduce the chunks with | / & first (K − 1 vector operations), then the
+// one chunk that is left (lanes_detail::any_true / all_true).
 template <int N>
 inline bool any_lane(const LaneMask<N>& a) {
   typename LaneMask<N>::Chunk any = a.c[0];
   for (int k = 1; k < LaneMask<N>::kK; ++k) any = any | a.c[k];
-  return lanes_detail::any_bits(any);
+  return lanes_detail::any_true(any);
 }
 template <int N>
 inline bool all_lanes(const LaneMask<N>& a) {
   typename LaneMask<N>::Chunk all = a.c[0];
   for (int k = 1; k < LaneMask<N>::kK; ++k) all = all & a.c[k];
-  return lanes_detail::all_bits(all);
+  return lanes_detail::all_true(all);
 }
 
 // select(c, a, b)[l] = c[l] ? a[l] : b[l] — the lane form of scalar_math.hpp's select()
