@@ -222,70 +222,55 @@ inline LaneMask<N> operator!(const LaneMask<N>& a) {
   for (int k = 0; k < LaneMask<N>::kK; ++k) r.c[k] = ~a.c[k];
   return r;
 }
+
 namespace lanes_detail {
-// Whether any lane of a mask chunk is true (any_true) or every lane is (all_true), read from
-// the lanes' sign bits with one vmovmskpd: every mask lane is all ones or all zeros
-// (comparisons, the >> 63 of is_finite and the like, set(), and the logical operators above
-// all keep it so). GCC 12 reduces a vector chunk with | or & one lane at a time otherwise (a
-// vmovq or vpextrq and an integer op per lane: about 9 instructions for a ymm chunk, about 20
-// for a zmm one in the AVX-512 kernel), at each such test of every step. An 8-wide chunk is
-// folded to 4 lanes first (its two halves | or &), which is valid with or without AVX-512 in
-// the calling function.
-template <typename I>
-inline bool any_true(const I& x) {
+// Whether every lane of a mask chunk is true (kAll) or any lane is, read from the lanes' sign
+// bits with one vmovmskpd: every mask lane is all ones or all zeros (comparisons, the >> 63
+// of is_finite and the like, set(), and the logical operators above all keep it so). GCC 12
+// reduces a vector chunk with | or & one lane at a time otherwise (a vmovq or vpextrq and an
+// integer op per lane: about 9 instructions for a ymm chunk, about 20 for a zmm one in the
+// AVX-512 kernel), at each such test of every step. An 8-wide chunk is folded to 4 lanes
+// first (its two halves & or |), which is valid with or without AVX-512 in the calling
+// function.
+template <bool kAll, typename I>
+inline bool lanes_true(const I& x) {
   if constexpr (std::is_same_v<I, std::int64_t>) {
     return x != 0;
 #if defined(__AVX__)
   } else if constexpr (std::is_same_v<I, I64x8>) {
-    return any_true(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) | __builtin_shufflevector(x, x, 4, 5, 6, 7)));
+    const I64x4 lo = __builtin_shufflevector(x, x, 0, 1, 2, 3), hi = __builtin_shufflevector(x, x, 4, 5, 6, 7);
+    if constexpr (kAll) return lanes_true<kAll>(lo & hi);
+    else return lanes_true<kAll>(lo | hi);
   } else if constexpr (std::is_same_v<I, I64x4>) {
-    return __builtin_ia32_movmskpd256(reinterpret_cast<F64x4>(x)) != 0;
+    const int signs = __builtin_ia32_movmskpd256(reinterpret_cast<F64x4>(x));
+    return kAll ? signs == 0xf : signs != 0;
 #endif
 #if defined(__SSE2__)
   } else if constexpr (std::is_same_v<I, I64x2>) {
-    return __builtin_ia32_movmskpd(reinterpret_cast<F64x2>(x)) != 0;
+    const int signs = __builtin_ia32_movmskpd(reinterpret_cast<F64x2>(x));
+    return kAll ? signs == 0x3 : signs != 0;
 #endif
   } else {
-    std::int64_t r = 0;
-    for (int l = 0; l < static_cast<int>(sizeof(I) / sizeof(std::int64_t)); ++l) r |= x[l];
-    return r != 0;
-  }
-}
-template <typename I>
-inline bool all_true(const I& x) {
-  if constexpr (std::is_same_v<I, std::int64_t>) {
-    return x != 0;
-#if defined(__AVX__)
-  } else if constexpr (std::is_same_v<I, I64x8>) {
-    return all_true(I64x4(__builtin_shufflevector(x, x, 0, 1, 2, 3) & __builtin_shufflevector(x, x, 4, 5, 6, 7)));
-  } else if constexpr (std::is_same_v<I, I64x4>) {
-    return __builtin_ia32_movmskpd256(reinterpret_cast<F64x4>(x)) == 0xf;
-#endif
-#if defined(__SSE2__)
-  } else if constexpr (std::is_same_v<I, I64x2>) {
-    return __builtin_ia32_movmskpd(reinterpret_cast<F64x2>(x)) == 0x3;
-#endif
-  } else {
-    std::int64_t r = -1;
-    for (int l = 0; l < static_cast<int>(sizeof(I) / sizeof(std::int64_t)); ++l) r &= x[l];
+    std::int64_t r = kAll ? -1 : 0;
+    for (int l = 0; l < static_cast<int>(sizeof(I) / sizeof(std::int64_t)); ++l) r = kAll ? (r & x[l]) : (r | x[l]);
     return r != 0;
   }
 }
 }  // namespace lanes_detail
 
 // any_lane / all_lanes reduce the chunks with | / & first (K − 1 vector operations), then the
-// one chunk that is left (lanes_detail::any_true / all_true).
+// one chunk that is left (lanes_detail::lanes_true).
 template <int N>
 inline bool any_lane(const LaneMask<N>& a) {
   typename LaneMask<N>::Chunk any = a.c[0];
   for (int k = 1; k < LaneMask<N>::kK; ++k) any = any | a.c[k];
-  return lanes_detail::any_true(any);
+  return lanes_detail::lanes_true<false>(any);
 }
 template <int N>
 inline bool all_lanes(const LaneMask<N>& a) {
   typename LaneMask<N>::Chunk all = a.c[0];
   for (int k = 1; k < LaneMask<N>::kK; ++k) all = all & a.c[k];
-  return lanes_detail::all_true(all);
+  return lanes_detail::lanes_true<true>(all);
 }
 
 // select(c, a, b)[l] = c[l] ? a[l] : b[l] — the lane form of scalar_math.hpp's select()
