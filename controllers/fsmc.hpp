@@ -80,15 +80,15 @@ class Fsmc {
       : model_(settings.model),
         fuzzy_(settings.fuzzy),
         boundary_layer_(settings.boundary_layer),
-        inv_h_(1.0 / settings.step_s),
-        lowpass_alpha_(1.0 - std::exp(-settings.step_s / settings.fuzzy.sdot_tau_s)),
+        inv_h_(S(1.0 / settings.step_s)),
+        lowpass_alpha_(S(1.0 - std::exp(-settings.step_s / settings.fuzzy.sdot_tau_s))),
         lambda_step_max_(settings.fuzzy.lambda_rate_max * settings.step_s),
         k_step_max_(settings.fuzzy.k_rate_max * settings.step_s) {
     const Universe<S> lambda_universe{S(fuzzy_.lambda_lo), S(fuzzy_.lambda_hi)};
     const Universe<S> k_universe{S(fuzzy_.k_lo), S(fuzzy_.k_hi)};
     for (int c = 0; c < 3; ++c) {
-      inv_s_range_[c] = 1.0 / fuzzy_.s_range[c];  // divisions hoisted out of the step
-      inv_sdot_range_[c] = 1.0 / fuzzy_.sdot_range[c];
+      inv_s_range_[c] = S(1.0 / fuzzy_.s_range[c]);  // divisions hoisted out of the step
+      inv_sdot_range_[c] = S(1.0 / fuzzy_.sdot_range[c]);
       lambda_out_[c] = prepare_output<S>({theta[3 * c], theta[3 * c + 1], theta[3 * c + 2]}, lambda_universe);
       k_out_[c] = prepare_output<S>({theta[9 + 3 * c], theta[9 + 3 * c + 1], theta[9 + 3 * c + 2]}, k_universe);
       lambda_[c] = med_peak(lambda_out_[c]);  // after clamping and sorting
@@ -104,12 +104,13 @@ class Fsmc {
   // channel's inputs first, then one scheduler call for the three (fsmc_schedule).
   void begin_step(const ControlPoint<S>& p, const S*) {
     const TrackingError<S> err = TrackingError<S>::from(p);
+    PerChannel<S> s;
+    for (int c = 0; c < 3; ++c) s[c] = err.e_dot[c] + lambda_[c] * err.e[c];
+    const PerChannel<S> s_dot = estimate_sdot(s, err);
     PerChannel<S> a, b;
     for (int c = 0; c < 3; ++c) {
-      const S s = err.e_dot[c] + lambda_[c] * err.e[c];
-      const S s_dot = estimate_sdot(c, s, err);
-      a[c] = min1(abs_of(s) * S(inv_s_range_[c]));
-      b[c] = min1(abs_of(s_dot) * S(inv_sdot_range_[c]));
+      a[c] = min1(abs_of(s[c]) * inv_s_range_[c]);
+      b[c] = min1(abs_of(s_dot[c]) * inv_sdot_range_[c]);
     }
     const PerChannel<ChannelSchedule<S>> g = fsmc_schedule(a, b, lambda_out_, k_out_, fuzzy_);
     for (int c = 0; c < 3; ++c) {
@@ -138,30 +139,37 @@ class Fsmc {
     return in_force + fuzzy_detail::clamp_(scheduled - in_force, S(-step_max), S(step_max));
   }
 
-  // The scheduler's ṡ input of channel c at this step (updates the held state).
-  S estimate_sdot(int c, const S& s, const TrackingError<S>& err) {
+  // The scheduler's ṡ inputs of the three channels at this step (updates the held state). The
+  // estimator's kind and the first step are tested once for the three channels.
+  PerChannel<S> estimate_sdot(const PerChannel<S>& s, const TrackingError<S>& err) {
+    PerChannel<S> sdot;
     if (fuzzy_.sdot == SdotKind::kFixedLambda) {
-      const S s_fixed = err.e_dot[c] + med_peak(lambda_out_[c]) * err.e[c];
-      const S d = first_step_ ? S(0.0) : (s_fixed - s_prev_[c]) * S(inv_h_);
-      s_prev_[c] = s_fixed;
-      return d;
+      for (int c = 0; c < 3; ++c) {
+        const S s_fixed = err.e_dot[c] + med_peak(lambda_out_[c]) * err.e[c];
+        sdot[c] = first_step_ ? S(0.0) : (s_fixed - s_prev_[c]) * inv_h_;
+        s_prev_[c] = s_fixed;
+      }
+      return sdot;
     }
-    const S d = first_step_ ? S(0.0) : (s - s_prev_[c]) * S(inv_h_);
-    s_prev_[c] = s;
+    for (int c = 0; c < 3; ++c) sdot[c] = first_step_ ? S(0.0) : (s[c] - s_prev_[c]) * inv_h_;
+    for (int c = 0; c < 3; ++c) s_prev_[c] = s[c];
     if (fuzzy_.sdot == SdotKind::kLowpass) {
-      sdot_filtered_[c] = sdot_filtered_[c] + S(lowpass_alpha_) * (d - sdot_filtered_[c]);
-      return sdot_filtered_[c];
+      for (int c = 0; c < 3; ++c) {
+        sdot_filtered_[c] = sdot_filtered_[c] + lowpass_alpha_ * (sdot[c] - sdot_filtered_[c]);
+        sdot[c] = sdot_filtered_[c];
+      }
     }
-    return d;
+    return sdot;
   }
 
   AuvModel model_;
   FuzzySettings fuzzy_;
   double boundary_layer_;
-  double inv_h_;
-  double lowpass_alpha_;                  // α of the lowpass ṡ (SdotKind::kLowpass)
+  // The step's constants as S, converted once (S(x) of the same double, so the same bits).
+  S inv_h_;
+  S lowpass_alpha_;                       // α of the lowpass ṡ (SdotKind::kLowpass)
   double lambda_step_max_, k_step_max_;   // rate limits × control interval; 0 = off
-  double inv_s_range_[3], inv_sdot_range_[3];
+  PerChannel<S> inv_s_range_, inv_sdot_range_;
   OutputsPerChannel<S> lambda_out_, k_out_;
   Vec3<S> lambda_, k_, s_prev_, sdot_filtered_;
   bool first_step_ = true;
