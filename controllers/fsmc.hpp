@@ -140,7 +140,7 @@ class Fsmc {
   }
 
   // The scheduler's ṡ inputs of the three channels at this step (updates the held state). The
-  // estimator's kind and the first step are tested once for the three channels.
+  // estimator's kind is tested once for the three channels.
   PerChannel<S> estimate_sdot(const PerChannel<S>& s, const TrackingError<S>& err) {
     PerChannel<S> sdot;
     if (fuzzy_.sdot == SdotKind::kFixedLambda) {
