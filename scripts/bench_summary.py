@@ -31,7 +31,9 @@ TIME_UNIT_S = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 def load(path):
     """name -> {cpu_s, real_s, items_per_second, rollouts_per_s} (medians over repetitions)."""
-    if not os.path.exists(path):
+    # Missing, or empty: Google Benchmark leaves --benchmark_out empty when --benchmark_filter
+    # (scripts/bench.sh --filter) matches none of the binary's benchmarks.
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
         return {}, {}
     with open(path) as f:
         doc = json.load(f)
