@@ -44,6 +44,12 @@ if [ "$build" = 1 ]; then
   cmake --build build --target "${benchmarks[@]}" -j"$(nproc)"
 fi
 mkdir -p "$out"
+# Each binary runs from a fresh copy (a new file, in build/ so that it finds build/share):
+# byte-identical binary files ran the 16-lane FSMC kernel up to 1.6x apart, each for minutes
+# (README, "Later the same day"), so a run from a copy is an independent draw, where every
+# run from one build's file would share its luck.
+copies="$(mktemp -d build/.bench-copies.XXXXXX)"
+trap 'rm -rf "$copies"' EXIT
 for b in "${benchmarks[@]}"; do
   echo "== $b" >&2
   # Repetitions in random order across the benchmarks: a burst of load on a shared machine
@@ -52,7 +58,8 @@ for b in "${benchmarks[@]}"; do
         --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true
         --benchmark_display_aggregates_only=true)
   [ -n "$filter" ] && args+=(--benchmark_filter="$filter")
-  "build/$b" "${args[@]}"
+  cp "build/$b" "$copies/$b"
+  "$copies/$b" "${args[@]}"
 done
 python3 scripts/bench_summary.py "$out" --out "$out/summary.md"
 echo "bench.sh: wrote $out/summary.md"

@@ -20,7 +20,11 @@
 #   --rounds N         rounds per comparison, 5..100000 (default 30); every round runs
 #                      each controller's base, new and baseline once, in rotating order
 #   --repeat K         run the comparisons K times (1..1000, default 1) from one compilation:
-#                      a VM that changes state shows as repeats that disagree
+#                      a VM that changes state shows as repeats that disagree. Each repeat
+#                      runs a fresh copy of the binary (a new file): byte-identical files ran
+#                      the 16-lane FSMC kernel up to 45 % apart for half an hour at a time
+#                      (README, "Benchmarks"), so one file's luck shows as a disagreeing
+#                      repeat instead of biasing them all
 #   --cpu N            pin to this CPU with taskset (default: the last one)
 #   --allow-different  a change meant to move results: do not fail on different objectives
 #   --out FILE         also write the report there
@@ -41,7 +45,7 @@ caller="$PWD"  # relative --patch-new and --out paths are the caller's
 cd "$root"
 base=HEAD new="" patch="" controllers=smc,fsmc paths=scalar,lanes rounds=30 repeat=1 allow="" out=""
 cpu=$(( $(nproc) - 1 ))
-usage() { sed -n '2,37p' "$0" >&2; exit 2; }
+usage() { sed -n '2,41p' "$0" >&2; exit 2; }
 fail_usage() { echo "bench_ab_inprocess: $1" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -142,7 +146,8 @@ echo "$report"
 for ((k = 1; k <= repeat; k++)); do
   for p in "${path_list[@]}"; do
     set +e
-    part="$(taskset -c "$cpu" "$work/ab_driver" --controllers "$controllers" --path "$p" --rounds "$rounds" $allow)"
+    rm -f "$work/ab_driver.run" && cp "$work/ab_driver" "$work/ab_driver.run"  # a new file each time
+    part="$(taskset -c "$cpu" "$work/ab_driver.run" --controllers "$controllers" --path "$p" --rounds "$rounds" $allow)"
     rc=$?
     set -e
     [ "$rc" = 0 ] || [ "$rc" = 3 ] || status=1  # 3: the wide path skipped, no AVX-512

@@ -5,7 +5,8 @@
 #
 #   scripts/bench_compare.sh BASELINE.json NEW.json [--threshold FRACTION] [--alpha P]
 #   scripts/bench_compare.sh NAME            # results/bench/NAME.json vs a fresh run of
-#                                            # build/NAME (9 repetitions, as the baseline) in a temp file
+#                                            # build/NAME (9 repetitions, as the baseline; a fresh copy of
+#                                            # the binary, as scripts/bench.sh runs) in a temp file
 #
 # A benchmark counts as a significant slowdown when compare.py's Mann-Whitney U test over
 # the repetitions rejects "same distribution" (p < alpha, default 0.05) AND its median time grew by
@@ -42,20 +43,22 @@ if [ ${#positional[@]} -eq 1 ]; then
   name="${positional[0]}"
   baseline="results/bench/$name.json"
   tmp="$(mktemp --suffix=.json)"
-  trap 'rm -f "$tmp"' EXIT
-  "build/$name" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=9 \
+  copies="$(mktemp -d build/.bench-copies.XXXXXX)"  # a fresh copy of the binary, as scripts/bench.sh
+  trap 'rm -f "$tmp"; rm -rf "$copies"' EXIT
+  cp "build/$name" "$copies/$name"
+  "$copies/$name" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=9 \
     --benchmark_enable_random_interleaving=true --benchmark_display_aggregates_only=true >&2
   fresh="$tmp"
 elif [ ${#positional[@]} -eq 2 ]; then
   baseline="${positional[0]}"
   fresh="${positional[1]}"
 else
-  sed -n '2,20p' "$0" >&2
+  sed -n '2,19p' "$0" >&2
   exit 2
 fi
 
 report="$(mktemp --suffix=.json)"
-trap 'rm -f "$tmp" "$report"' EXIT
+trap 'rm -f "$tmp" "$report"; [ -z "${copies:-}" ] || rm -rf "$copies"' EXIT
 # Human-readable table on stdout, machine-readable diff for the verdict.
 "$py" "$compare" -a --alpha "$alpha" --dump_to_json "$report" benchmarks "$baseline" "$fresh"
 "$py" - "$report" "$threshold" "$alpha" <<'EOF'
