@@ -304,6 +304,10 @@ if(AUVTUNE_BUILD_TESTS)
   # The A/B benchmark comparison (scripts/bench_ab.sh) on synthetic samples.
   add_test(NAME bench_ab_compare COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bench_ab_compare_test.py
                                          ${PROJECT_SOURCE_DIR})
+  # scripts/bench_summary.py and scripts/core_check.py on synthetic inputs: ratios of medians, an
+  # empty benchmark file, the per-CPU line; each CPU pinned in turn.
+  add_test(NAME bench_summary COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bench_summary_test.py
+                                      ${PROJECT_SOURCE_DIR})
   # scripts/bench_ab_inprocess.sh: bad usage exit 2; one version twice gives the same bits; a
   # rollout that computes other bits is DIFFERENT, exit 1. Skipped outside a git checkout.
   add_test(NAME bench_ab_inprocess COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench_ab_inprocess_test.sh

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries and writes DIR/<name>.json (every repetition; the
-# console shows the aggregates) plus DIR/summary.md, the table of ratios computed by
-# scripts/bench_summary.py. DIR is a new runs/bench-<UTC time> unless --out is given; a
+# console shows the aggregates), DIR/cores.json (each CPU's speed before and after) and
+# DIR/summary.md, the table of ratios computed by scripts/bench_summary.py. DIR is a new runs/bench-<UTC time> unless --out is given; a
 # non-empty --out needs --force. The committed baseline results/bench (which
 # scripts/bench_compare.sh compares against) is refreshed only by
 # scripts/refresh_reference.sh bench.
@@ -50,6 +50,11 @@ mkdir -p "$out"
 # run from one build's file would share its luck.
 copies="$(mktemp -d build/.bench-copies.XXXXXX)"
 trap 'rm -rf "$copies"' EXIT
+for b in "${benchmarks[@]}"; do cp "build/$b" "$copies/$b"; done
+# Each CPU's speed before and after (scripts/core_check.py: the straightforward rollout pinned
+# to each), into DIR/cores.json, which the summary reports: a slow core bounds every 2-thread
+# figure, and the single-thread ones depend on where they ran.
+cores_before="$(python3 scripts/core_check.py "$copies/rollout_benchmark")"
 for b in "${benchmarks[@]}"; do
   echo "== $b" >&2
   # Repetitions in random order across the benchmarks: a burst of load on a shared machine
@@ -58,8 +63,10 @@ for b in "${benchmarks[@]}"; do
         --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true
         --benchmark_display_aggregates_only=true)
   [ -n "$filter" ] && args+=(--benchmark_filter="$filter")
-  cp "build/$b" "$copies/$b"
   "$copies/$b" "${args[@]}"
 done
+cores_after="$(python3 scripts/core_check.py "$copies/rollout_benchmark")"
+printf '{"benchmark": "BM_RolloutStraightforward/smc", "before": %s, "after": %s}\n' \
+  "$cores_before" "$cores_after" > "$out/cores.json"
 python3 scripts/bench_summary.py "$out" --out "$out/summary.md"
 echo "bench.sh: wrote $out/summary.md"

@@ -19,7 +19,9 @@ BM_PopulationLanes/smc/lanes:{4,16} gives the two side by side.
 
 Single-threaded ratios use CPU time (less disturbed by other processes on a shared
 machine); the thread-scaling ratio uses real time, as the benchmarks are UseRealTime.
-Exit status 0 even when a goal is missed: this reports, it does not judge.
+RESULTS_DIR/cores.json (scripts/bench.sh: each CPU's time for one straightforward rollout,
+pinned, before and after the benchmarks) adds a line saying whether the CPUs were equally
+fast, within 5 %. Exit status 0 even when a goal is missed: this reports, it does not judge.
 """
 import json
 import os
@@ -55,6 +57,34 @@ def load(path):
                 r[key].append(b[key])
     med = {name: {k: statistics.median(v) for k, v in r.items() if v} for name, r in runs.items()}
     return med, doc.get("context", {})
+
+
+CORES_EQUAL_WITHIN = 0.05
+
+
+def core_line(path):
+    """The summary's line on cores.json (None without one): each CPU's time before / after,
+    and whether the slowest took more than CORES_EQUAL_WITHIN longer than the fastest."""
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        doc = json.load(f)
+    before, after = doc.get("before") or {}, doc.get("after") or {}
+    cpus = sorted(set(before) | set(after), key=int)
+    times = [t for side in (before, after) for t in side.values() if t]
+    if not cpus or not times:
+        return "Per-CPU check: no CPU could be timed."
+    ms = lambda t: "n/a" if t is None else f"{t * 1e3:.3g}"
+    each = ", ".join(f"cpu {c} {ms(before.get(c))} / {ms(after.get(c))} ms" for c in cpus)
+    spread = max(times) / min(times) - 1
+    if spread <= CORES_EQUAL_WITHIN:
+        verdict = f"equally fast within {CORES_EQUAL_WITHIN * 100:.0f} %"
+    else:
+        verdict = (f"**not equally fast: the slowest took {spread * 100:.0f} % longer than the fastest**, so the "
+                   "2-thread figures are bounded by the slower CPU and the single-thread ones depend on "
+                   "which CPU ran them")
+    return (f"Per-CPU check ({doc.get('benchmark', 'one benchmark')} pinned to each CPU, before / after "
+            f"the run): {each}: {verdict}.")
 
 
 def fmt(x, digits=3):
@@ -123,6 +153,10 @@ def main(argv):
     lines.append(f"Run {ctx.get('date', '?')} on `{host}` ({cpus} CPUs at {mhz} MHz, shared machine); "
                  "medians of the repetitions. Single-thread ratios on CPU time, thread scaling on real time.")
     lines.append("")
+    cores = core_line(os.path.join(results_dir, "cores.json"))
+    if cores is not None:
+        lines.append(cores)
+        lines.append("")
     lines.append("| goal | measured | target | met |")
     lines.append("| --- | ---: | ---: | :---: |")
     for label, value, target, ok in goals:
