@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Runs the Google Benchmark binaries and writes DIR/<name>.json (every repetition; the
 # console shows the aggregates), DIR/cores.json (each CPU's speed before and after) and
-# DIR/summary.md, the table of ratios computed by scripts/bench_summary.py. DIR is a new runs/bench-<UTC time> unless --out is given; a
-# non-empty --out needs --force. The committed baseline results/bench (which
-# scripts/bench_compare.sh compares against) is refreshed only by
-# scripts/refresh_reference.sh bench.
+# DIR/summary.md, the table of ratios computed by scripts/bench_summary.py. DIR is a new
+# runs/bench-<UTC time> unless --out is given; a non-empty --out needs --force. The
+# committed baseline results/bench (which scripts/bench_compare.sh compares against) is
+# refreshed only by scripts/refresh_reference.sh bench.
 #
 #   scripts/bench.sh [--repetitions N (default 5)] [--filter REGEX] [--out DIR [--force]] [--no-build]
 #
@@ -46,8 +46,8 @@ fi
 mkdir -p "$out"
 # Each binary runs from a fresh copy (a new file, in build/ so that it finds build/share):
 # byte-identical binary files ran the 16-lane FSMC kernel up to 1.6x apart, each for minutes
-# (README, "Later the same day"), so a run from a copy is an independent draw, where every
-# run from one build's file would share its luck.
+# (README, "Later the same day" under "Benchmarks"), so a run from a copy is an independent
+# draw, where every run from one build's file would share its luck.
 copies="$(mktemp -d build/.bench-copies.XXXXXX)"
 trap 'rm -rf "$copies"' EXIT
 for b in "${benchmarks[@]}"; do cp "build/$b" "$copies/$b"; done

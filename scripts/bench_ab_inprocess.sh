@@ -23,7 +23,7 @@
 #                      a VM that changes state shows as repeats that disagree. Each repeat
 #                      runs a fresh copy of the binary (a new file): byte-identical files ran
 #                      the 16-lane FSMC kernel up to 45 % apart for half an hour at a time
-#                      (README, "Benchmarks"), so one file's luck shows as a disagreeing
+#                      (README, "Later the same day"), so one file's luck shows as a disagreeing
 #                      repeat instead of biasing them all
 #   --cpu N            pin to this CPU with taskset (default: the last one)
 #   --allow-different  a change meant to move results: do not fail on different objectives
