@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Times one short benchmark pinned to each CPU this process may run on.
 
-Usage: core_check.py BENCHMARK_BINARY [--filter REGEX]
+Usage: core_check.py BENCHMARK_BINARY
 
-Runs BENCHMARK_BINARY (a Google Benchmark binary; default filter: the straightforward scalar
-SMC rollout of build/rollout_benchmark) once per CPU of this process's affinity set, pinned
+Runs the straightforward scalar SMC rollout of BENCHMARK_BINARY (build/rollout_benchmark's
+BM_RolloutStraightforward/smc) once per CPU of this process's affinity set, pinned
 to that CPU, and prints one JSON object {"<cpu>": CPU seconds per iteration, ...} on stdout.
 A VM's cores are not always equally fast (README, "Benchmarks"), and a slow one bounds every
 2-thread figure: scripts/bench.sh runs this before and after its benchmarks and
@@ -16,7 +16,9 @@ import os
 import subprocess
 import sys
 
-TIME_UNIT_S = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+from bench_summary import TIME_UNIT_S
+
+PATTERN = "^BM_RolloutStraightforward/smc$"
 
 
 def main(argv):
@@ -26,13 +28,10 @@ def main(argv):
             print(f"core_check: '{argv[1]}' is not an executable", file=sys.stderr)
         return 2
     binary = argv[1]
-    pattern = "^BM_RolloutStraightforward/smc$"
-    if "--filter" in argv:
-        pattern = argv[argv.index("--filter") + 1]
     times = {}
     for cpu in sorted(os.sched_getaffinity(0)):
         try:
-            p = subprocess.run([binary, f"--benchmark_filter={pattern}", "--benchmark_min_time=0.2",
+            p = subprocess.run([binary, f"--benchmark_filter={PATTERN}", "--benchmark_min_time=0.2",
                                 "--benchmark_format=json"], capture_output=True, text=True,
                                preexec_fn=lambda c=cpu: os.sched_setaffinity(0, {c}))
             runs = [b for b in json.loads(p.stdout)["benchmarks"]
