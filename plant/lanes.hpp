@@ -125,7 +125,7 @@ struct Lanes {
   // Broadcast: S(1.0), S(p.ref.pose[i]) in the shared templates put a constant in every lane.
   // +0 + x gives +0 for x = −0 (double would keep −0). The forms that keep it (x − 0, 1·x,
   // lane by lane) made GCC 12 compile both 16-lane kernels into far more broadcasts and
-  // stack moves, 3.5–3.8× slower (README, "The routes that were left, measured"). The
+  // stack moves, 3–3.9× slower (README, "The routes that were left, measured"). The
   // lane-versus-scalar tests agree bit for bit on every scenario they run.
   explicit Lanes(double x) {
     for (int k = 0; k < kK; ++k) c[k] = Chunk{} + x;
