@@ -6,17 +6,22 @@
 # Usage: bash bench/early_abandoning.sh [BUDGET] [TUNER] [CONTROLLERS...]
 #   SUITE=robust bash bench/early_abandoning.sh 1000: the problems robust/<controller>
 #   (instance 1) instead of the 40 s paper scenario.
+#   Each run times its own fresh copy of build/auvtune (bench/fresh_copy.bash); AUVTUNE_BIN
+#   (relative to the repository root) names another binary, run as it is.
 set -euo pipefail
+cd "$(dirname "$0")/.."
+source bench/fresh_copy.bash
 budget=${1:-5000}
 tuner=${2:-pso}
 shift $(( $# > 2 ? 2 : $# ))
 controllers=("$@")
 [ ${#controllers[@]} -gt 0 ] || controllers=(smc sta fsmc pid)
-bin=${AUVTUNE_BIN:-build/auvtune}
+[ -x "${AUVTUNE_BIN:-build/auvtune}" ] || { echo "early_abandoning.sh: no ${AUVTUNE_BIN:-build/auvtune} (run scripts/setup.sh)" >&2; exit 2; }
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'rm -rf "$tmp"; remove_auvtune_copies' EXIT
 run() {  # controller label [flags]: writes $tmp/<label>.json and $tmp/<label>.time
-  local what=(--controller "$1")
+  local bin what=(--controller "$1")
+  bin="$(auvtune_copy)"
   [ -z "${SUITE:-}" ] || what=(--problem "$SUITE/$1")
   /usr/bin/time -f "%e %U %S" -o "$tmp/$2.time" "$bin" tune "${what[@]}" --tuner "$tuner" --budget "$budget" \
     --seed 1 --threads 2 --quiet --json "${@:3}" > "$tmp/$2.json"

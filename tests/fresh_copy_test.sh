@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# bench/fresh_copy.bash: each call gives a new copy of build/auvtune, byte-identical, in its own
+# directory whose parent is build/; the copy finds the data folder and the pagmo plugin (its
+# run equals the original's); remove_auvtune_copies removes this shell's copies and nothing
+# else; AUVTUNE_BIN is passed through without a copy. Then bench/early_abandoning.sh end to
+# end: a missing AUVTUNE_BIN is exit 2 naming it, a small run prints its line and leaves no copy.
+# Usage: tests/fresh_copy_test.sh SOURCE_DIR AUVTUNE_BINARY
+set -uo pipefail
+root="${1:?usage: $0 SOURCE_DIR AUVTUNE_BINARY}"
+binary="${2:?usage: $0 SOURCE_DIR AUVTUNE_BINARY}"
+failures=0
+ok() { echo "ok   $1"; }
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+expect() {  # NAME COMMAND...: the command must succeed
+  local name="$1"
+  shift
+  if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+# The helper takes build/ relative to the current directory: a scratch directory whose build
+# is the real build directory (a symbolic link), so the copies land beside the real binary.
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+build_dir="$(cd "$(dirname "$binary")" && pwd -P)"
+ln -s "$build_dir" "$work/build"
+cd "$work"
+unset AUVTUNE_BIN
+# shellcheck source=../bench/fresh_copy.bash
+source "$root/bench/fresh_copy.bash"
+before="$(ls -a build | sort)"
+
+first="$(auvtune_copy)"
+second="$(auvtune_copy)"
+case "$first" in
+  build/.bench-copies.$$.*/auvtune) ok "the copy is build/.bench-copies.<pid>.*/auvtune" ;;
+  *) fail "the copy is build/.bench-copies.<pid>.*/auvtune (got '$first')" ;;
+esac
+expect "each call makes a new copy" test "$first" != "$second" -a "$(dirname "$first")" != "$(dirname "$second")"
+expect "the copy is byte-identical" cmp -s build/auvtune "$first"
+expect "the copy is executable" test -x "$first"
+
+# The copy finds the data folder (problems reads the suites) and the pagmo plugin (a pagmo
+# tuner), and makes the original's run.
+if "$first" problems > "$work/problems.txt" 2>&1 && grep -q "paper/smc" "$work/problems.txt"; then
+  ok "the copy finds the data folder"
+else
+  fail "the copy finds the data folder: $(head -2 "$work/problems.txt")"
+fi
+run_pagmo() {  # BINARY OUT: a 20-evaluation pagmo run's best cost
+  "$1" tune --controller smc --tuner pagmo:sade --budget 20 --seed 3 --quiet --json --out "$2" > "$2.json" 2> "$2.err" &&
+    python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["best_cost"])' "$2.json"
+}
+original_cost="$(run_pagmo build/auvtune "$work/original")"
+copy_cost="$(run_pagmo "$first" "$work/copy")"
+if [ -n "$original_cost" ] && [ "$original_cost" = "$copy_cost" ]; then
+  ok "the copy loads the pagmo plugin and makes the original's run ($copy_cost)"
+else
+  fail "the copy loads the pagmo plugin and makes the original's run ('$original_cost' vs '$copy_cost': $(tail -1 "$work/copy.err"))"
+fi
+
+remove_auvtune_copies
+expect "remove_auvtune_copies removes the copies" test ! -e "$first" -a ! -e "$second"
+expect "and leaves build/ as it was" test "$(ls -a build | sort)" = "$before"
+
+expect "AUVTUNE_BIN passes through without a copy" \
+  test "$(AUVTUNE_BIN=/opt/other/auvtune auvtune_copy)" = /opt/other/auvtune -a "$(ls -a build | sort)" = "$before"
+
+# bench/early_abandoning.sh, run from the source tree: its build/ must be the binary's.
+if [ "$(cd "$root/build" 2>/dev/null && pwd -P)" = "$build_dir" ]; then
+  output="$(AUVTUNE_BIN=no/such/auvtune bash "$root/bench/early_abandoning.sh" 50 2>&1)"
+  status=$?
+  if [ "$status" = 2 ] && printf '%s\n' "$output" | grep -q "no no/such/auvtune"; then
+    ok "early_abandoning.sh: a missing AUVTUNE_BIN is exit 2 naming it"
+  else
+    fail "early_abandoning.sh: a missing AUVTUNE_BIN is exit 2 naming it (exit $status: $output)"
+  fi
+  copies_before="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
+  output="$(bash "$root/bench/early_abandoning.sh" 64 random_search smc 2>&1)"
+  status=$?
+  copies_after="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
+  if [ "$status" = 0 ] && printf '%s\n' "$output" | grep -Eq '^smc +[0-9.]+ / +[0-9.]+'; then
+    ok "early_abandoning.sh runs"
+  else
+    fail "early_abandoning.sh runs (exit $status: $output)"
+  fi
+  expect "early_abandoning.sh leaves no copy behind" test "$copies_after" = "$copies_before"
+else
+  echo "skip early_abandoning.sh: $root/build is not the binary's build directory"
+fi
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all checks passed"
