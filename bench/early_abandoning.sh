@@ -7,7 +7,9 @@
 #   SUITE=robust bash bench/early_abandoning.sh 1000: the problems robust/<controller>
 #   (instance 1) instead of the 40 s paper scenario.
 #   Each run times its own fresh copy of build/auvtune (bench/fresh_copy.bash); AUVTUNE_BIN
-#   (relative to the repository root) names another binary, run as it is.
+#   (relative to the repository root) names another binary, run as it is. Each variant runs
+#   REPEATS times (default 3; the times shown are the medians): one fresh copy in ten ran the
+#   FSMC's 16-lane kernel 1.4x slower on 2026-12-25, so one run can be a slow file's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source bench/fresh_copy.bash
@@ -16,6 +18,8 @@ tuner=${2:-pso}
 shift $(( $# > 2 ? 2 : $# ))
 controllers=("$@")
 [ ${#controllers[@]} -gt 0 ] || controllers=(smc sta fsmc pid)
+repeats=${REPEATS:-3}
+[[ "$repeats" =~ ^[1-9][0-9]?$ ]] || { echo "early_abandoning.sh: REPEATS must be an integer in 1..99, got '$repeats'" >&2; exit 2; }
 [ -x "${AUVTUNE_BIN:-build/auvtune}" ] || { echo "early_abandoning.sh: no ${AUVTUNE_BIN:-build/auvtune} (run scripts/setup.sh)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"; remove_auvtune_copies' EXIT
@@ -26,20 +30,30 @@ run() {  # controller label [flags]: writes $tmp/<label>.json and $tmp/<label>.t
   /usr/bin/time -f "%e %U %S" -o "$tmp/$2.time" "$bin" tune "${what[@]}" --tuner "$tuner" --budget "$budget" \
     --seed 1 --threads 2 --quiet --json "${@:3}" > "$tmp/$2.json"
 }
-echo "$tuner on ${SUITE:-the paper scenario}, budget $budget, seed 1, 2 threads ($(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
+echo "$tuner on ${SUITE:-the paper scenario}, budget $budget, seed 1, 2 threads ($(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)); medians of $repeats runs"
 printf "%-5s %22s %22s %8s %10s\n" controller "full: wall / CPU s" "abandoning: wall / CPU" "CPU x" "abandoned"
 for c in "${controllers[@]}"; do
-  run "$c" "$c-full"
-  run "$c" "$c-abandon" --early-abandoning
-  python3 - "$tmp" "$c" <<'EOF'
-import json, sys
-tmp, c = sys.argv[1], sys.argv[2]
-full, ab = (json.load(open(f"{tmp}/{c}-{k}.json")) for k in ("full", "abandon"))
-tf, ta = ([float(x) for x in open(f"{tmp}/{c}-{k}.time").read().split()] for k in ("full", "abandon"))
-if full["best_theta"] != ab["best_theta"] or full["best_cost"] != ab["best_cost"]:
-    sys.exit(f"{c}: the runs differ (best {full['best_cost']} vs {ab['best_cost']})")
-cpu_f, cpu_a = tf[1] + tf[2], ta[1] + ta[2]
+  for r in $(seq "$repeats"); do  # alternating, so that a slow phase of the machine hits both
+    run "$c" "$c-full-$r"
+    run "$c" "$c-abandon-$r" --early-abandoning
+  done
+  python3 - "$tmp" "$c" "$repeats" <<'EOF'
+import json, statistics, sys
+tmp, c, repeats = sys.argv[1], sys.argv[2], int(sys.argv[3])
+kinds = ("full", "abandon")
+runs = {k: [json.load(open(f"{tmp}/{c}-{k}-{r}.json")) for r in range(1, repeats + 1)] for k in kinds}
+times = {k: [[float(x) for x in open(f"{tmp}/{c}-{k}-{r}.time").read().split()] for r in range(1, repeats + 1)]
+         for k in kinds}
+first = runs["full"][0]
+for k in kinds:
+    for r in runs[k]:
+        if r["best_theta"] != first["best_theta"] or r["best_cost"] != first["best_cost"]:
+            sys.exit(f"{c}: the runs differ (best {first['best_cost']} vs {r['best_cost']}, {k})")
+wall = {k: statistics.median(t[0] for t in times[k]) for k in kinds}
+cpu = {k: statistics.median(t[1] + t[2] for t in times[k]) for k in kinds}
+ab = runs["abandon"][0]
 share = ab["abandoned_evaluations"] / ab["evaluations_used"]
-print(f"{c:<5} {tf[0]:10.2f} / {cpu_f:9.2f} {ta[0]:10.2f} / {cpu_a:9.2f} {cpu_f / cpu_a:8.2f} {100 * share:9.1f}%")
+print(f"{c:<5} {wall['full']:10.2f} / {cpu['full']:9.2f} {wall['abandon']:10.2f} / {cpu['abandon']:9.2f} "
+      f"{cpu['full'] / cpu['abandon']:8.2f} {100 * share:9.1f}%")
 EOF
 done

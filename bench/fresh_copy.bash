@@ -11,7 +11,8 @@
 # speeds, each for minutes (README, "Later the same day" under "Benchmarks"). On 2026-12-25
 # a freshly linked build/auvtune ran the paper's PSO for FSMC in 3.41 s, three times, while
 # copies of it, run in turn with it, took 2.75–2.76 s. A run from its own copy is an
-# independent draw; every run from one file would share that file's luck.
+# independent draw, where every run from one file would share that file's luck. It is not a
+# cure (one copy in ten ran that PSO in 3.94 s), so a figure should be a median of several.
 
 auvtune_copy() {
   if [ -n "${AUVTUNE_BIN:-}" ]; then

@@ -3,7 +3,8 @@
 # directory whose parent is build/; the copy finds the data folder and the pagmo plugin (its
 # run equals the original's); remove_auvtune_copies removes this shell's copies and nothing
 # else; AUVTUNE_BIN is passed through without a copy. Then bench/early_abandoning.sh end to
-# end: a missing AUVTUNE_BIN is exit 2 naming it, a small run prints its line and leaves no copy.
+# end: a missing AUVTUNE_BIN or REPEATS=0 is exit 2 naming it; a small run of 2 repeats prints
+# its line of medians and leaves no copy.
 # Usage: tests/fresh_copy_test.sh SOURCE_DIR AUVTUNE_BINARY
 set -uo pipefail
 root="${1:?usage: $0 SOURCE_DIR AUVTUNE_BINARY}"
@@ -74,11 +75,19 @@ if [ "$(cd "$root/build" 2>/dev/null && pwd -P)" = "$build_dir" ]; then
   else
     fail "early_abandoning.sh: a missing AUVTUNE_BIN is exit 2 naming it (exit $status: $output)"
   fi
+  output="$(REPEATS=0 bash "$root/bench/early_abandoning.sh" 50 2>&1)"
+  status=$?
+  if [ "$status" = 2 ] && printf '%s\n' "$output" | grep -q "REPEATS must be an integer in 1..99, got '0'"; then
+    ok "early_abandoning.sh: REPEATS=0 is exit 2 naming it"
+  else
+    fail "early_abandoning.sh: REPEATS=0 is exit 2 naming it (exit $status: $output)"
+  fi
   copies_before="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
-  output="$(bash "$root/bench/early_abandoning.sh" 64 random_search smc 2>&1)"
+  output="$(REPEATS=2 bash "$root/bench/early_abandoning.sh" 64 random_search smc 2>&1)"
   status=$?
   copies_after="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
-  if [ "$status" = 0 ] && printf '%s\n' "$output" | grep -Eq '^smc +[0-9.]+ / +[0-9.]+'; then
+  if [ "$status" = 0 ] && printf '%s\n' "$output" | grep -q "medians of 2 runs" &&
+     printf '%s\n' "$output" | grep -Eq '^smc +[0-9.]+ / +[0-9.]+'; then
     ok "early_abandoning.sh runs"
   else
     fail "early_abandoning.sh runs (exit $status: $output)"
