@@ -68,20 +68,18 @@ expect "AUVTUNE_BIN passes through without a copy" \
 
 # bench/early_abandoning.sh, run from the source tree: its build/ must be the binary's.
 if [ "$(cd "$root/build" 2>/dev/null && pwd -P)" = "$build_dir" ]; then
-  output="$(AUVTUNE_BIN=no/such/auvtune bash "$root/bench/early_abandoning.sh" 50 2>&1)"
-  status=$?
-  if [ "$status" = 2 ] && printf '%s\n' "$output" | grep -q "no no/such/auvtune"; then
-    ok "early_abandoning.sh: a missing AUVTUNE_BIN is exit 2 naming it"
-  else
-    fail "early_abandoning.sh: a missing AUVTUNE_BIN is exit 2 naming it (exit $status: $output)"
-  fi
-  output="$(REPEATS=0 bash "$root/bench/early_abandoning.sh" 50 2>&1)"
-  status=$?
-  if [ "$status" = 2 ] && printf '%s\n' "$output" | grep -q "REPEATS must be an integer in 1..99, got '0'"; then
-    ok "early_abandoning.sh: REPEATS=0 is exit 2 naming it"
-  else
-    fail "early_abandoning.sh: REPEATS=0 is exit 2 naming it (exit $status: $output)"
-  fi
+  refused() {  # NAME PATTERN VAR=VALUE: early_abandoning.sh with VAR=VALUE exits 2 naming it
+    local output status
+    output="$(env "$3" bash "$root/bench/early_abandoning.sh" 50 2>&1)"
+    status=$?
+    if [ "$status" = 2 ] && printf '%s\n' "$output" | grep -qF "$2"; then
+      ok "early_abandoning.sh: $1 is exit 2 naming it"
+    else
+      fail "early_abandoning.sh: $1 is exit 2 naming it (exit $status: $output)"
+    fi
+  }
+  refused "a missing AUVTUNE_BIN" "no no/such/auvtune" AUVTUNE_BIN=no/such/auvtune
+  refused "REPEATS=0" "REPEATS must be an integer in 1..99, got '0'" REPEATS=0
   copies_before="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
   output="$(REPEATS=2 bash "$root/bench/early_abandoning.sh" 64 random_search smc 2>&1)"
   status=$?
