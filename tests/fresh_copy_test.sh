@@ -28,7 +28,8 @@ cd "$work"
 unset AUVTUNE_BIN
 # shellcheck source=../bench/fresh_copy.bash
 source "$root/bench/fresh_copy.bash"
-before="$(ls -a build | sort)"
+copies() { ls -a build | grep '^\.bench-copies\.' | sort; }  # other tests may write to build/ meanwhile
+before="$(copies)"
 
 first="$(auvtune_copy)"
 second="$(auvtune_copy)"
@@ -61,10 +62,10 @@ fi
 
 remove_auvtune_copies
 expect "remove_auvtune_copies removes the copies" test ! -e "$first" -a ! -e "$second"
-expect "and leaves build/ as it was" test "$(ls -a build | sort)" = "$before"
+expect "and leaves the set of copies as it was before" test "$(copies)" = "$before"
 
 expect "AUVTUNE_BIN passes through without a copy" \
-  test "$(AUVTUNE_BIN=/opt/other/auvtune auvtune_copy)" = /opt/other/auvtune -a "$(ls -a build | sort)" = "$before"
+  test "$(AUVTUNE_BIN=/opt/other/auvtune auvtune_copy)" = /opt/other/auvtune -a "$(copies)" = "$before"
 
 # bench/early_abandoning.sh, run from the source tree: its build/ must be the binary's.
 if [ "$(cd "$root/build" 2>/dev/null && pwd -P)" = "$build_dir" ]; then
@@ -80,10 +81,10 @@ if [ "$(cd "$root/build" 2>/dev/null && pwd -P)" = "$build_dir" ]; then
   }
   refused "a missing AUVTUNE_BIN" "no no/such/auvtune" AUVTUNE_BIN=no/such/auvtune
   refused "REPEATS=0" "REPEATS must be an integer in 1..99, got '0'" REPEATS=0
-  copies_before="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
+  copies_before="$(copies)"
   output="$(REPEATS=2 bash "$root/bench/early_abandoning.sh" 64 random_search smc 2>&1)"
   status=$?
-  copies_after="$(ls -a "$build_dir" | grep -c '^\.bench-copies\.' || true)"
+  copies_after="$(copies)"
   if [ "$status" = 0 ] && printf '%s\n' "$output" | grep -q "medians of 2 runs" &&
      printf '%s\n' "$output" | grep -Eq '^smc +[0-9.]+ / +[0-9.]+'; then
     ok "early_abandoning.sh runs"
