@@ -313,7 +313,7 @@ if(AUVTUNE_BUILD_TESTS)
   add_test(NAME bench_ab_inprocess COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench_ab_inprocess_test.sh
                                            ${PROJECT_SOURCE_DIR})
   set_tests_properties(bench_ab_inprocess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
-  # bench/fresh_copy.bash: a new byte-identical copy of build/auvtune per call that finds the
+  # scripts/fresh_copy.bash: a new byte-identical copy of build/auvtune per call that finds the
   # data folder and the pagmo plugin, removed on exit; bench/early_abandoning.sh from copies.
   add_test(NAME fresh_copy COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fresh_copy_test.sh ${PROJECT_SOURCE_DIR}
                                    $<TARGET_FILE:auvtune>)

@@ -5,17 +5,17 @@
 # one run per worker (--runs-per-worker 1). CPU time, not wall time, so that the ratio holds
 # on a machine that is busy with other work; both variants make identical runs.
 # Usage: [SEEDS=8] bash bench/compare_broker.sh [BUDGET] [CONTROLLER]
-#   Each variant times its own fresh copy of build/auvtune (bench/fresh_copy.bash);
+#   Each variant times its own fresh copy of build/auvtune (scripts/fresh_copy.bash);
 #   AUVTUNE_BIN (relative to the repository root) names another binary, run as it is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source bench/fresh_copy.bash
+source scripts/fresh_copy.bash
 budget=${1:-300}
 controller=${2:-smc}
 seeds=${SEEDS:-8}
-[ -x "${AUVTUNE_BIN:-build/auvtune}" ] || { echo "compare_broker.sh: no ${AUVTUNE_BIN:-build/auvtune} (run scripts/setup.sh)" >&2; exit 2; }
+require_auvtune compare_broker.sh
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"; remove_auvtune_copies' EXIT
+trap 'rm -rf "$tmp"; remove_fresh_copies' EXIT
 cpu() {  # user + system seconds of one compare
   local bin
   bin="$(auvtune_copy)"

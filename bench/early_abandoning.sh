@@ -6,13 +6,13 @@
 # Usage: bash bench/early_abandoning.sh [BUDGET] [TUNER] [CONTROLLERS...]
 #   SUITE=robust bash bench/early_abandoning.sh 1000: the problems robust/<controller>
 #   (instance 1) instead of the 40 s paper scenario.
-#   Each run times its own fresh copy of build/auvtune (bench/fresh_copy.bash); AUVTUNE_BIN
+#   Each run times its own fresh copy of build/auvtune (scripts/fresh_copy.bash); AUVTUNE_BIN
 #   (relative to the repository root) names another binary, run as it is. Each variant runs
 #   REPEATS times (default 3; the times shown are the medians): one fresh copy in ten ran the
 #   FSMC's 16-lane kernel 1.4x slower on 2026-12-25, so one run can be a slow file's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source bench/fresh_copy.bash
+source scripts/fresh_copy.bash
 budget=${1:-5000}
 tuner=${2:-pso}
 shift $(( $# > 2 ? 2 : $# ))
@@ -20,9 +20,9 @@ controllers=("$@")
 [ ${#controllers[@]} -gt 0 ] || controllers=(smc sta fsmc pid)
 repeats=${REPEATS:-3}
 [[ "$repeats" =~ ^[1-9][0-9]?$ ]] || { echo "early_abandoning.sh: REPEATS must be an integer in 1..99, got '$repeats'" >&2; exit 2; }
-[ -x "${AUVTUNE_BIN:-build/auvtune}" ] || { echo "early_abandoning.sh: no ${AUVTUNE_BIN:-build/auvtune} (run scripts/setup.sh)" >&2; exit 2; }
+require_auvtune early_abandoning.sh
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"; remove_auvtune_copies' EXIT
+trap 'rm -rf "$tmp"; remove_fresh_copies' EXIT
 run() {  # controller label [flags]: writes $tmp/<label>.json and $tmp/<label>.time
   local bin what=(--controller "$1")
   bin="$(auvtune_copy)"

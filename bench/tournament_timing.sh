@@ -15,12 +15,12 @@
 #   OUT: a new or empty directory, relative to the repository root (default: a new
 #   runs/tournament_timing-<UTC time>). Exit 0: timed and checked; 1: the tournament failed
 #   or a run differs; 2: OUT is in use or no binary.
-#   The tournament runs from a fresh copy of build/auvtune (bench/fresh_copy.bash); AUVTUNE_BIN
+#   The tournament runs from a fresh copy of build/auvtune (scripts/fresh_copy.bash); AUVTUNE_BIN
 #   (relative to the repository root) names another binary, run as it is.
 # scripts/refresh_reference.sh tournament_timing makes the committed results/tournament_timing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source bench/fresh_copy.bash
+source scripts/fresh_copy.bash
 shown_bin=${AUVTUNE_BIN:-build/auvtune}
 if [ $# -ge 1 ]; then
   out=$1
@@ -37,11 +37,11 @@ if [ -d "$out" ] && [ -n "$(ls -A "$out")" ]; then
   echo "tournament_timing.sh: $out is not empty (give a new directory)" >&2
   exit 2
 fi
-[ -x "$shown_bin" ] || { echo "tournament_timing.sh: no $shown_bin (run scripts/setup.sh)" >&2; exit 2; }
-trap remove_auvtune_copies EXIT
+require_auvtune tournament_timing.sh
+trap remove_fresh_copies EXIT
 bin="$(auvtune_copy)"
 copy_note=""
-[ -n "${AUVTUNE_BIN:-}" ] || copy_note=" (from a fresh copy of the file, bench/fresh_copy.bash)"
+[ -n "${AUVTUNE_BIN:-}" ] || copy_note=" (from a fresh copy of the file, scripts/fresh_copy.bash)"
 mkdir -p "$out"
 tuners=pso,random_search,nlopt:GN_CRS2_LM,nlopt:GN_DIRECT_L,nlopt:LN_BOBYQA,nlopt:LN_SBPLX,nlopt:LN_NELDERMEAD,ceres:trust_region_numeric
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)

@@ -44,17 +44,16 @@ if [ "$build" = 1 ]; then
   cmake --build build --target "${benchmarks[@]}" -j"$(nproc)"
 fi
 mkdir -p "$out"
-# Each binary runs from a fresh copy (a new file, in build/ so that it finds build/share):
-# byte-identical binary files ran the 16-lane FSMC kernel up to 1.6x apart, each for minutes
-# (README, "Later the same day" under "Benchmarks"), so a run from a copy is an independent
-# draw, where every run from one build's file would share its luck.
-copies="$(mktemp -d build/.bench-copies.XXXXXX)"
-trap 'rm -rf "$copies"' EXIT
-for b in "${benchmarks[@]}"; do cp "build/$b" "$copies/$b"; done
+# Each binary runs from a fresh copy (scripts/fresh_copy.bash: byte-identical files ran the
+# 16-lane FSMC kernel up to 1.6x apart, so a run from a copy is an independent draw).
+source scripts/fresh_copy.bash
+trap remove_fresh_copies EXIT
+declare -A copy
+for b in "${benchmarks[@]}"; do copy[$b]="$(fresh_copy "$b")"; done
 # Each CPU's speed before and after (scripts/core_check.py: the straightforward rollout pinned
 # to each), into DIR/cores.json, which the summary reports: a slow core bounds every 2-thread
 # figure, and the single-thread ones depend on where they ran.
-cores_before="$(python3 scripts/core_check.py "$copies/rollout_benchmark")"
+cores_before="$(python3 scripts/core_check.py "${copy[rollout_benchmark]}")"
 for b in "${benchmarks[@]}"; do
   echo "== $b" >&2
   # Repetitions in random order across the benchmarks: a burst of load on a shared machine
@@ -63,9 +62,9 @@ for b in "${benchmarks[@]}"; do
         --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true
         --benchmark_display_aggregates_only=true)
   [ -n "$filter" ] && args+=(--benchmark_filter="$filter")
-  "$copies/$b" "${args[@]}"
+  "${copy[$b]}" "${args[@]}"
 done
-cores_after="$(python3 scripts/core_check.py "$copies/rollout_benchmark")"
+cores_after="$(python3 scripts/core_check.py "${copy[rollout_benchmark]}")"
 printf '{"benchmark": "BM_RolloutStraightforward/smc", "before": %s, "after": %s}\n' \
   "$cores_before" "$cores_after" > "$out/cores.json"
 python3 scripts/bench_summary.py "$out" --out "$out/summary.md"

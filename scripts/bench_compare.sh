@@ -22,6 +22,7 @@
 # pyenv or venv python3 on PATH without them does not break the comparison.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/fresh_copy.bash  # NAME: a fresh copy of the binary, as scripts/bench.sh runs
 compare=/usr/share/benchmark/compare.py
 py=/usr/bin/python3
 [ -f "$compare" ] || { echo "bench_compare: $compare missing (apt-get install libbenchmark-tools)" >&2; exit 2; }
@@ -43,10 +44,9 @@ if [ ${#positional[@]} -eq 1 ]; then
   name="${positional[0]}"
   baseline="results/bench/$name.json"
   tmp="$(mktemp --suffix=.json)"
-  copies="$(mktemp -d build/.bench-copies.XXXXXX)"  # a fresh copy of the binary, as scripts/bench.sh
-  trap 'rm -f "$tmp"; rm -rf "$copies"' EXIT
-  cp "build/$name" "$copies/$name"
-  "$copies/$name" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=9 \
+  trap 'rm -f "$tmp"; remove_fresh_copies' EXIT
+  bin="$(fresh_copy "$name")"
+  "$bin" --benchmark_out="$tmp" --benchmark_out_format=json --benchmark_repetitions=9 \
     --benchmark_enable_random_interleaving=true --benchmark_display_aggregates_only=true >&2
   fresh="$tmp"
 elif [ ${#positional[@]} -eq 2 ]; then
@@ -58,7 +58,7 @@ else
 fi
 
 report="$(mktemp --suffix=.json)"
-trap 'rm -f "$tmp" "$report"; [ -z "${copies:-}" ] || rm -rf "$copies"' EXIT
+trap 'rm -f "$tmp" "$report"; remove_fresh_copies' EXIT
 # Human-readable table on stdout, machine-readable diff for the verdict.
 "$py" "$compare" -a --alpha "$alpha" --dump_to_json "$report" benchmarks "$baseline" "$fresh"
 "$py" - "$report" "$threshold" "$alpha" <<'EOF'

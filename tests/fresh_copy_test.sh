@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# bench/fresh_copy.bash: each call gives a new copy of build/auvtune, byte-identical, in its own
+# scripts/fresh_copy.bash: each auvtune_copy call gives a new copy of build/auvtune, byte-identical, in its own
 # directory whose parent is build/; the copy finds the data folder and the pagmo plugin (its
-# run equals the original's); remove_auvtune_copies removes this shell's copies and nothing
+# run equals the original's); remove_fresh_copies removes this shell's copies and nothing
 # else; AUVTUNE_BIN is passed through without a copy. Then bench/early_abandoning.sh end to
 # end: a missing AUVTUNE_BIN or REPEATS=0 is exit 2 naming it; a small run of 2 repeats prints
 # its line of medians and leaves no copy.
@@ -26,8 +26,8 @@ build_dir="$(cd "$(dirname "$binary")" && pwd -P)"
 ln -s "$build_dir" "$work/build"
 cd "$work"
 unset AUVTUNE_BIN
-# shellcheck source=../bench/fresh_copy.bash
-source "$root/bench/fresh_copy.bash"
+# shellcheck source=../scripts/fresh_copy.bash
+source "$root/scripts/fresh_copy.bash"
 copies() { ls -a build | grep '^\.bench-copies\.' | sort; }  # other tests may write to build/ meanwhile
 before="$(copies)"
 
@@ -60,8 +60,8 @@ else
   fail "the copy loads the pagmo plugin and makes the original's run ('$original_cost' vs '$copy_cost': $(tail -1 "$work/copy.err"))"
 fi
 
-remove_auvtune_copies
-expect "remove_auvtune_copies removes the copies" test ! -e "$first" -a ! -e "$second"
+remove_fresh_copies
+expect "remove_fresh_copies removes the copies" test ! -e "$first" -a ! -e "$second"
 expect "and leaves the set of copies as it was before" test "$(copies)" = "$before"
 
 expect "AUVTUNE_BIN passes through without a copy" \
